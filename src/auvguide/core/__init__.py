@@ -1,0 +1,34 @@
+"""Allocation-free numba kernels on plain float arrays: no classes beyond named tuples, no I/O.
+
+Public, stable names (DESIGN.md §6): rotation_matrix, attitude_transform, jacobian,
+skew, rigid_body_mass, coriolis_matrix, restoring_forces.
+"""
+
+from .kinematics import (
+    attitude_transform,
+    jacobian,
+    jacobian_dot,
+    jacobian_inverse,
+    rotation_matrix,
+    skew,
+    wrap_angle,
+)
+from .kinetics import coriolis_matrix, potential_energy, restoring_forces, rigid_body_mass
+from .earth_frame import (
+    computed_torque_earth,
+    earth_coriolis,
+    earth_damping,
+    earth_force,
+    earth_mass,
+    earth_restoring,
+)
+from .law import Gains, computed_torque
+from .model import VehicleModel, make_model
+
+__all__ = [
+    "attitude_transform", "jacobian", "jacobian_dot", "jacobian_inverse", "rotation_matrix",
+    "skew", "wrap_angle", "coriolis_matrix", "potential_energy", "restoring_forces",
+    "rigid_body_mass", "computed_torque_earth", "earth_coriolis", "earth_damping",
+    "earth_force", "earth_mass", "earth_restoring", "Gains", "computed_torque",
+    "VehicleModel", "make_model",
+]

@@ -1,0 +1,122 @@
+"""Kinetics of a 6-DOF vehicle in {b} (Fossen 2021, ch. 3, 4, 6, 8).
+
+    M_RB nu_dot + C_RB(nu) nu + M_A nu_r_dot + C_A(nu_r) nu_r + D(nu_r) nu_r + g(eta) = tau
+
+Coriolis terms use the Kirchhoff form, valid for any symmetric M
+(Fossen 2021, Thm 3.2 / eq. 6.43):
+
+    C(nu) nu = [omega x (M11 v + M12 omega); v x (M11 v + M12 omega) + omega x (M21 v + M22 omega)]
+
+Damping is ``D(nu_r) nu_r = D_lin nu_r + D_quad (|nu_r| o nu_r)``.
+"""
+
+import numpy as np
+from numba import njit
+
+from .kinematics import skew
+
+
+@njit(cache=True, nogil=True)
+def rigid_body_mass(m, r_g, I_o):
+    """M_RB = [[m I, -m S(r_g)], [m S(r_g), I_o]], inertia about CO (Fossen 2021, eq. 3.44)."""
+    out = np.zeros((6, 6))
+    s = skew(r_g)
+    for i in range(3):
+        out[i, i] = m
+        for j in range(3):
+            out[i, 3 + j] = -m * s[i, j]
+            out[3 + i, j] = m * s[i, j]
+            out[3 + i, 3 + j] = I_o[i, j]
+    return out
+
+
+@njit(cache=True, nogil=True)
+def coriolis_matrix(M, nu):
+    """C(nu) = [[0, -S(a1)], [-S(a1), -S(a2)]], a = M nu, skew-symmetric (Fossen 2021, eq. 3.46)."""
+    a = M @ nu
+    s1 = skew(a[:3])
+    s2 = skew(a[3:])
+    out = np.zeros((6, 6))
+    for i in range(3):
+        for j in range(3):
+            out[i, 3 + j] = -s1[i, j]
+            out[3 + i, j] = -s1[i, j]
+            out[3 + i, 3 + j] = -s2[i, j]
+    return out
+
+
+@njit(cache=True, nogil=True)
+def add_coriolis_times(M, nu, out):
+    """out += C(nu) nu in Kirchhoff form, without forming C."""
+    a0 = a1 = a2 = a3 = a4 = a5 = 0.0
+    for j in range(6):
+        a0 += M[0, j] * nu[j]
+        a1 += M[1, j] * nu[j]
+        a2 += M[2, j] * nu[j]
+        a3 += M[3, j] * nu[j]
+        a4 += M[4, j] * nu[j]
+        a5 += M[5, j] * nu[j]
+    u, v, w, p, q, r = nu[0], nu[1], nu[2], nu[3], nu[4], nu[5]
+    # omega x a_lin
+    out[0] += q * a2 - r * a1
+    out[1] += r * a0 - p * a2
+    out[2] += p * a1 - q * a0
+    # v x a_lin + omega x a_ang
+    out[3] += v * a2 - w * a1 + q * a5 - r * a4
+    out[4] += w * a0 - u * a2 + r * a3 - p * a5
+    out[5] += u * a1 - v * a0 + p * a4 - q * a3
+
+
+@njit(cache=True, nogil=True)
+def add_damping_times(D_lin, D_quad, nu_r, out):
+    """out += D_lin nu_r + D_quad (|nu_r| o nu_r)."""
+    for i in range(6):
+        acc = 0.0
+        for j in range(6):
+            acc += (D_lin[i, j] + D_quad[i, j] * abs(nu_r[j])) * nu_r[j]
+        out[i] += acc
+
+
+@njit(cache=True, nogil=True)
+def add_restoring(eta, W, B, r_g, r_b, out):
+    """out += g(eta), weight W at r_g and buoyancy B at r_b (Fossen 2021, eq. 4.6)."""
+    cphi, sphi = np.cos(eta[3]), np.sin(eta[3])
+    cth, sth = np.cos(eta[4]), np.sin(eta[4])
+    xg, yg, zg = r_g[0], r_g[1], r_g[2]
+    xb, yb, zb = r_b[0], r_b[1], r_b[2]
+    out[0] += (W - B) * sth
+    out[1] += -(W - B) * cth * sphi
+    out[2] += -(W - B) * cth * cphi
+    out[3] += -(yg * W - yb * B) * cth * cphi + (zg * W - zb * B) * cth * sphi
+    out[4] += (zg * W - zb * B) * sth + (xg * W - xb * B) * cth * cphi
+    out[5] += -(xg * W - xb * B) * cth * sphi - (yg * W - yb * B) * sth
+
+
+@njit(cache=True, nogil=True)
+def restoring_forces(eta, W, B, r_g, r_b):
+    """g(eta), 6 (Fossen 2021, eq. 4.6)."""
+    out = np.zeros(6)
+    add_restoring(eta, W, B, r_g, r_b, out)
+    return out
+
+
+@njit(cache=True, nogil=True)
+def potential_energy(eta, W, B, r_g, r_b):
+    """U(eta) with g(eta) = J^T dU/deta: weight pulls r_g down (+z), buoyancy lifts r_b."""
+    cphi, sphi = np.cos(eta[3]), np.sin(eta[3])
+    cth, sth = np.cos(eta[4]), np.sin(eta[4])
+    # z-component in {n} of a body vector r is the third row of R times r
+    zg = -sth * r_g[0] + cth * sphi * r_g[1] + cth * cphi * r_g[2]
+    zb = -sth * r_b[0] + cth * sphi * r_b[1] + cth * cphi * r_b[2]
+    return -W * (eta[2] + zg) + B * (eta[2] + zb)
+
+
+@njit(cache=True, nogil=True)
+def hydro_forces_into(model, eta, nu, nu_r, out):
+    """out = C_RB(nu) nu + C_A(nu_r) nu_r + D(nu_r) nu_r + g(eta) (DESIGN.md §2)."""
+    for i in range(6):
+        out[i] = 0.0
+    add_coriolis_times(model.M_RB, nu, out)
+    add_coriolis_times(model.M_A, nu_r, out)
+    add_damping_times(model.D_lin, model.D_quad, nu_r, out)
+    add_restoring(eta, model.W, model.B, model.r_g, model.r_b, out)

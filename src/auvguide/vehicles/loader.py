@@ -1,0 +1,215 @@
+"""Vehicle files: every value with its unit and its source, validated on load.
+
+A parameter is ``{value, unit, source, assumption (optional), note (optional)}``.
+Units are fixed per parameter (no conversion is done; a wrong unit is an error).
+6x6 matrices (added mass, damping) may be given as their 6 diagonal entries.
+"""
+
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Optional, Union
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, FiniteFloat, ValidationInfo, field_validator
+
+from ..core.kinetics import rigid_body_mass
+from ..core.model import make_model
+from ..datafile import builtin_names, read_yaml, resolve_builtin, validate
+from ..errors import InputError
+
+FOLDER = Path(__file__).parent
+
+Vector = list[FiniteFloat]
+Matrix = list[list[FiniteFloat]]
+
+
+class Parameter(BaseModel):
+    """One value with its unit and where it comes from."""
+
+    model_config = ConfigDict(extra="forbid")
+    value: Union[FiniteFloat, Vector, Matrix]
+    unit: str
+    source: str
+    assumption: bool = False
+    note: Optional[str] = None
+
+
+# name -> (unit, shape) where shape is "scalar", 3, "3x3" or "6x6"
+SPEC = {
+    "mass": ("kg", "scalar"),
+    "weight": ("N", "scalar"),
+    "buoyancy": ("N", "scalar"),
+    "inertia": ("kg*m^2", "3x3"),
+    "center_of_gravity": ("m", 3),
+    "center_of_buoyancy": ("m", 3),
+    "added_mass": ("kg, kg*m, kg*m^2", "6x6"),
+    "linear_damping": ("N*s/m, N*m*s/rad", "6x6"),
+    "quadratic_damping": ("N*s^2/m^2, N*m*s^2/rad^2", "6x6"),
+    "force_limits": ("N", 3),
+    "moment_limits": ("N*m", 3),
+}
+OPTIONAL = {"added_mass", "center_of_buoyancy", "force_limits", "moment_limits"}
+
+
+def _as_array(name, value, shape):
+    """The parameter's value as an array of its declared shape, or ValueError."""
+    arr = np.asarray(value, dtype=float)
+    if shape == "scalar":
+        if arr.ndim != 0:
+            raise ValueError(f"expected a single number, got shape {arr.shape}")
+        return float(arr)
+    if shape == 3:
+        if arr.shape != (3,):
+            raise ValueError(f"expected 3 numbers, got shape {arr.shape}")
+        return arr
+    n = 3 if shape == "3x3" else 6
+    if arr.shape == (n,):
+        return np.diag(arr)
+    if arr.shape != (n, n):
+        raise ValueError(f"expected {n} diagonal entries or a {n}x{n} matrix, got shape {arr.shape}")
+    return arr
+
+
+class Parameters(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    mass: Parameter
+    weight: Parameter
+    buoyancy: Parameter
+    inertia: Parameter
+    center_of_gravity: Parameter
+    center_of_buoyancy: Optional[Parameter] = None
+    added_mass: Optional[Parameter] = None
+    linear_damping: Parameter
+    quadratic_damping: Parameter
+    force_limits: Optional[Parameter] = None
+    moment_limits: Optional[Parameter] = None
+
+    @field_validator(*SPEC, mode="after")
+    @classmethod
+    def _unit_and_shape(cls, p, info: ValidationInfo):
+        if p is None:
+            return p
+        unit, shape = SPEC[info.field_name]
+        if p.unit.replace(" ", "") != unit.replace(" ", ""):
+            raise ValueError(f"unit must be '{unit}', got '{p.unit}'")
+        _as_array(info.field_name, p.value, shape)
+        return p
+
+
+def _check_physics(path, v):
+    """InputError naming the parameter unless the values make a physical vehicle."""
+    def fail(name, problem):
+        raise InputError(path, f"parameters.{name}", problem)
+
+    for name in ("mass", "weight"):
+        if v[name] <= 0:
+            fail(name, f"must be positive, got {v[name]}")
+    if v["buoyancy"] < 0:
+        fail("buoyancy", f"must not be negative, got {v['buoyancy']}")
+    problem = _spd_problem(v["inertia"])
+    if problem:
+        fail("inertia", problem)
+    for name in ("linear_damping", "quadratic_damping"):
+        if np.any(np.diag(v[name]) < 0):
+            fail(name, "diagonal entries must not be negative (damping dissipates energy)")
+    for name in ("force_limits", "moment_limits"):
+        if name in v and np.any(v[name] <= 0):
+            fail(name, "every limit must be positive")
+    m_rb = rigid_body_mass(v["mass"], v["center_of_gravity"], v["inertia"])
+    problem = _spd_problem(m_rb + v.get("added_mass", np.zeros((6, 6))))
+    if problem:
+        fail("added_mass", f"the total mass matrix M_RB + M_A {problem}")
+
+
+def _spd_problem(matrix):
+    """None if matrix is symmetric positive definite, else what is wrong with it."""
+    scale = max(np.abs(matrix).max(), 1e-300)
+    if np.abs(matrix - matrix.T).max() > 1e-9 * scale:
+        return "is not symmetric"
+    if np.linalg.eigvalsh(matrix).min() <= 1e-12 * scale:
+        return "is not positive definite"
+    return None
+
+
+class VehicleFile(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    name: str
+    description: str = ""
+    parameters: Parameters
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """A validated vehicle: SI arrays, plus the file's units and sources for display."""
+
+    name: str
+    description: str
+    path: str
+    mass: float
+    weight: float
+    buoyancy: float
+    inertia: np.ndarray
+    r_g: np.ndarray
+    r_b: np.ndarray
+    added_mass: np.ndarray
+    linear_damping: np.ndarray
+    quadratic_damping: np.ndarray
+    force_limits: Optional[np.ndarray]
+    moment_limits: Optional[np.ndarray]
+    parameters: dict = field(repr=False, default_factory=dict)
+
+    @property
+    def rigid_body_mass(self):
+        """M_RB (6x6) about CO."""
+        return rigid_body_mass(self.mass, self.r_g, self.inertia)
+
+    @property
+    def tau_limits(self):
+        """Per-axis |tau| limits (6), or None when the file gives none."""
+        if self.force_limits is None or self.moment_limits is None:
+            return None
+        return np.concatenate([self.force_limits, self.moment_limits])
+
+    def model(self):
+        """The kernels' VehicleModel."""
+        return make_model(self.rigid_body_mass, self.added_mass, self.linear_damping,
+                          self.quadratic_damping, self.weight, self.buoyancy, self.r_g, self.r_b)
+
+    def scaled(self, mass=1.0, inertia=1.0, damping=1.0, added_mass=1.0):
+        """A copy with mass (and weight, so buoyancy balance shifts as in reality), inertia,
+        damping and added mass scaled: a controller's mismatched model of this vehicle."""
+        for name, s in (("mass", mass), ("inertia", inertia), ("damping", damping), ("added_mass", added_mass)):
+            if not np.isfinite(s) or s <= 0:
+                raise InputError(self.path, f"scale.{name}", f"must be a positive number, got {s}")
+        return replace(
+            self, name=f"{self.name} (scaled)", mass=self.mass * mass, weight=self.weight * mass,
+            inertia=self.inertia * inertia, added_mass=self.added_mass * added_mass,
+            linear_damping=self.linear_damping * damping, quadratic_damping=self.quadratic_damping * damping,
+        )
+
+
+def load_vehicle(name_or_path):
+    """Load a built-in vehicle by name (``paper``) or a vehicle YAML file by path."""
+    if isinstance(name_or_path, Vehicle):
+        return name_or_path
+    path = resolve_builtin(name_or_path, FOLDER, "vehicle")
+    data = validate(VehicleFile, read_yaml(path), path)
+    p = data.parameters
+    v = {name: _as_array(name, getattr(p, name).value, SPEC[name][1])
+         for name in SPEC if getattr(p, name) is not None}
+    _check_physics(path, v)
+    get = lambda name, default=None: v.get(name, default)
+    return Vehicle(
+        name=data.name, description=data.description, path=str(path),
+        mass=get("mass"), weight=get("weight"), buoyancy=get("buoyancy"), inertia=get("inertia"),
+        r_g=get("center_of_gravity"), r_b=get("center_of_buoyancy", np.zeros(3)),
+        added_mass=get("added_mass", np.zeros((6, 6))),
+        linear_damping=get("linear_damping"), quadratic_damping=get("quadratic_damping"),
+        force_limits=get("force_limits"), moment_limits=get("moment_limits"),
+        parameters={name: getattr(p, name) for name in SPEC if getattr(p, name) is not None},
+    )
+
+
+def builtin_vehicles():
+    """Names of the built-in vehicles."""
+    return builtin_names(FOLDER)
