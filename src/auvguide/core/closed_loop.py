@@ -34,9 +34,10 @@ Record = namedtuple("Record", ["t", "x", "eta_d", "e", "tau", "tau_eta", "v_c", 
 Record.__doc__ = """Recorded series, preallocated by the caller: t (n), x (n, 12), eta_d, e, tau,
 tau_eta (n, 6), v_c (n, 3), active waypoint index (n, int64)."""
 
-Outcome = namedtuple("Outcome", ["hit_time", "closest", "saturated_steps", "totals"])
+Outcome = namedtuple("Outcome", ["hit_time", "closest", "saturated_steps", "totals", "progress"])
 Outcome.__doc__ = """Filled by the run: hit_time, closest (n_waypoints), saturated_steps (6, int64),
-totals (2): [control effort integral of ||tau|| dt (N s), max ||e_p|| at the hits (m)]."""
+totals (2): [control effort integral of ||tau|| dt (N s), max ||e_p|| when a waypoint is
+released (m)], progress (1, int64): steps done so far, updated as the run goes."""
 
 
 @njit(cache=True, nogil=True)
@@ -146,11 +147,11 @@ def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0
                 out.closest[active] = d
             if d < guide.acceptance_radius and np.isnan(out.hit_time[active]):
                 out.hit_time[active] = t
-                out.totals[1] = max(out.totals[1], d)
             if np.isnan(out.hit_time[active]):
                 break
             if guide.mode == SMOOTH and not leg_arrived(guide, ref, t):
                 break
+            out.totals[1] = max(out.totals[1], d)
             active += 1
             integral[:] = 0.0
             if active < n_wp:
@@ -202,4 +203,7 @@ def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0
         advance_current(current, cur, dt, rng)
         current_velocity_into(cur, v_c)
         k += 1
+        if (k & 4095) == 0:
+            out.progress[0] = k
+    out.progress[0] = k
     return status, k, n_rec

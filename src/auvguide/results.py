@@ -1,0 +1,144 @@
+"""Result of a closed-loop run: time series, waypoint hits, metrics; save and load.
+
+A run folder holds ``timeseries.csv`` (header row names each column with its unit),
+``summary.json`` and the figures. Every file is written to a temporary name in
+the same folder and renamed into place, so a crash never leaves a half-written
+file under a final name. Waypoint numbers are 1-based, as in the paper's tables.
+"""
+
+import json
+import os
+import tempfile
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import __version__
+from .core.status import FINISHED
+
+AXES = ("x", "y", "z", "phi", "theta", "psi")
+STATE_COLUMNS = ["x_m", "y_m", "z_m", "phi_rad", "theta_rad", "psi_rad",
+                 "u_m_s", "v_m_s", "w_m_s", "p_rad_s", "q_rad_s", "r_rad_s"]
+REF_COLUMNS = ["x_d_m", "y_d_m", "z_d_m", "phi_d_rad", "theta_d_rad", "psi_d_rad"]
+ERROR_COLUMNS = ["e_x_m", "e_y_m", "e_z_m", "e_phi_rad", "e_theta_rad", "e_psi_rad"]
+TAU_COLUMNS = ["X_body_N", "Y_body_N", "Z_body_N", "K_body_Nm", "M_body_Nm", "N_body_Nm"]
+TAU_ETA_COLUMNS = ["F_x_N", "F_y_N", "F_z_N", "tau_phi_Nm", "tau_theta_Nm", "tau_psi_Nm"]
+CURRENT_COLUMNS = ["vc_north_m_s", "vc_east_m_s", "vc_down_m_s"]
+COLUMNS = (["t_s"] + STATE_COLUMNS + REF_COLUMNS + ERROR_COLUMNS + TAU_COLUMNS
+           + TAU_ETA_COLUMNS + CURRENT_COLUMNS + ["waypoint"])
+
+
+@dataclass
+class Result:
+    """One run. Series are (n, k) arrays in SI units, NED, radians; tau is the applied body force."""
+
+    mission: str
+    vehicle: str
+    status: int
+    message: str
+    waypoints: np.ndarray            # (n_wp, 3) NED, m
+    hit_time: np.ndarray             # (n_wp,) s, NaN where missed
+    closest: np.ndarray              # (n_wp,) m, closest approach while active
+    saturated_fraction: np.ndarray   # (6,) fraction of steps each axis was at its limit
+    control_effort: float            # integral of ||tau|| dt, N s
+    max_error_at_hits: float         # m
+    steps: int
+    dt: float
+    t: np.ndarray = field(repr=False)
+    x: np.ndarray = field(repr=False)
+    eta_d: np.ndarray = field(repr=False)
+    e: np.ndarray = field(repr=False)
+    tau: np.ndarray = field(repr=False)
+    tau_eta: np.ndarray = field(repr=False)
+    v_c: np.ndarray = field(repr=False)
+    active: np.ndarray = field(repr=False)   # 0-based active waypoint index per sample
+    settings: dict = field(default_factory=dict, repr=False)
+    current_model: str = "none"
+    wall_time_s: float = 0.0
+
+    @property
+    def hit(self):
+        return np.isfinite(self.hit_time)
+
+    @property
+    def all_hit(self):
+        return bool(np.all(self.hit))
+
+    @property
+    def ok(self):
+        return self.status == FINISHED and self.all_hit
+
+    @property
+    def final_time(self):
+        return self.steps * self.dt
+
+    def missed(self):
+        """1-based numbers of the waypoints not hit."""
+        return [i + 1 for i in np.flatnonzero(~self.hit)]
+
+    def summary(self):
+        """The summary.json content."""
+        return {
+            "mission": self.mission,
+            "vehicle": self.vehicle,
+            "package_version": __version__,
+            "status": self.message,
+            "settings": self.settings,
+            "current_model": self.current_model,
+            "final_time_s": self.final_time,
+            "steps": int(self.steps),
+            "wall_time_s": self.wall_time_s,
+            "waypoints": [
+                {"index": i + 1, "position_ned": [float(v) for v in self.waypoints[i]],
+                 "hit": bool(self.hit[i]),
+                 "hit_time_s": float(self.hit_time[i]) if self.hit[i] else None,
+                 "closest_distance_m": float(self.closest[i]) if np.isfinite(self.closest[i]) else None}
+                for i in range(len(self.waypoints))
+            ],
+            "all_hit": self.all_hit,
+            "max_position_error_m_at_hits": self.max_error_at_hits,
+            "control_effort_N_s": self.control_effort,
+            "saturated_fraction": dict(zip(TAU_COLUMNS, map(float, self.saturated_fraction))),
+        }
+
+    def table(self):
+        """Columns of the CSV as one (n, len(COLUMNS)) array."""
+        return np.column_stack([self.t, self.x, self.eta_d, self.e, self.tau, self.tau_eta,
+                                self.v_c, self.active + 1])
+
+    def save(self, folder):
+        """Write timeseries.csv and summary.json into folder (created if needed), atomically."""
+        folder = Path(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        with atomic_file(folder / "timeseries.csv", "w") as f:
+            np.savetxt(f, self.table(), delimiter=",", header=",".join(COLUMNS), comments="", fmt="%.10g")
+        with atomic_file(folder / "summary.json", "w") as f:
+            json.dump(self.summary(), f, indent=2, allow_nan=False)
+        return folder
+
+
+@contextmanager
+def atomic_file(path, mode="w"):
+    """Open a temporary file beside path; rename it to path only if the block succeeds."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
+    try:
+        with os.fdopen(fd, mode) as f:
+            yield f
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def load_timeseries(folder):
+    """The run folder's time series as a dict column name -> array."""
+    data = np.loadtxt(Path(folder) / "timeseries.csv", delimiter=",", skiprows=1, ndmin=2)
+    return dict(zip(COLUMNS, data.T))
+
+
+def load_summary(folder):
+    """The run folder's summary.json."""
+    return json.loads((Path(folder) / "summary.json").read_text())

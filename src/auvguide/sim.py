@@ -1,0 +1,75 @@
+"""Vehicle + mission -> arrays -> the core closed loop -> a Result."""
+
+import threading
+import time
+
+import numpy as np
+
+from .core.closed_loop import Outcome, empty_record, run_closed_loop
+from .core.status import MESSAGES
+from .missions import load_mission
+from .results import Result
+
+
+def allocate(mission, record=True):
+    """Record and Outcome arrays sized for the mission (record=False: no time series)."""
+    loop = mission.loop
+    n_rec = loop.n_steps_max // loop.record_every + 1 if record else 0
+    n_wp = len(mission.waypoints)
+    out = Outcome(np.empty(n_wp), np.empty(n_wp), np.zeros(6, np.int64), np.zeros(2),
+                  np.zeros(1, np.int64))
+    return empty_record(n_rec), out
+
+
+def run_kernel(mission, rec, out, record=True):
+    """Call the core loop for mission. Returns (status, steps, samples)."""
+    loop = mission.loop if record else mission.loop._replace(record_every=0)
+    rng = np.random.default_rng(mission.seed)
+    status, steps, n = run_closed_loop(
+        mission.vehicle.model(), mission.controller_vehicle.model(), mission.gains,
+        mission.guidance, mission.waypoints, mission.current, rng, loop, mission.x0, rec, out)
+    return int(status), int(steps), int(n)
+
+
+def simulate(mission, progress=None):
+    """Run a mission (a Mission, a built-in name or a file path) and return its Result.
+
+    progress(steps_done, steps_max, waypoints_hit) is called about ten times a second
+    while the run goes (the kernel releases the GIL and runs in a worker thread).
+    """
+    mission = load_mission(mission) if not hasattr(mission, "loop") else mission
+    rec, out = allocate(mission)
+    box = {}
+    start = time.perf_counter()
+
+    def work():
+        try:
+            box["value"] = run_kernel(mission, rec, out)
+        except BaseException as err:  # re-raised in the caller's thread
+            box["error"] = err
+
+    worker = threading.Thread(target=work, daemon=True)
+    worker.start()
+    while worker.is_alive():
+        worker.join(0.1)
+        if progress is not None:
+            progress(int(out.progress[0]), mission.loop.n_steps_max, int(np.isfinite(out.hit_time).sum()))
+    if "error" in box:
+        raise box["error"]
+    status, steps, n = box["value"]
+    if progress is not None:
+        progress(steps, mission.loop.n_steps_max, int(np.isfinite(out.hit_time).sum()))
+    return make_result(mission, status, steps, n, rec, out, time.perf_counter() - start)
+
+
+def make_result(mission, status, steps, n, rec, out, wall_time=0.0):
+    """Result from the kernel's outputs (the first n recorded samples)."""
+    return Result(
+        mission=mission.name, vehicle=mission.vehicle.name, status=status, message=MESSAGES[status],
+        waypoints=mission.waypoints.copy(), hit_time=out.hit_time.copy(), closest=out.closest.copy(),
+        saturated_fraction=out.saturated_steps / max(steps, 1), control_effort=float(out.totals[0]),
+        max_error_at_hits=float(out.totals[1]), steps=steps, dt=mission.loop.dt,
+        t=rec.t[:n], x=rec.x[:n], eta_d=rec.eta_d[:n], e=rec.e[:n], tau=rec.tau[:n],
+        tau_eta=rec.tau_eta[:n], v_c=rec.v_c[:n], active=rec.active[:n],
+        settings=mission.settings(), current_model=mission.spec.current.model, wall_time_s=wall_time,
+    )
