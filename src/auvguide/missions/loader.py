@@ -73,7 +73,7 @@ def current_from_spec(c):
 def build_mission(spec, path):
     """Mission from a validated MissionFile (path names the file in errors)."""
     flip = np.array([1.0, 1.0, -1.0]) if spec.frame == "paper" else np.ones(3)
-    waypoints = np.array(spec.waypoints_m, dtype=float).reshape(-1, 3) * flip
+    waypoints = np.array(spec.waypoints_m, dtype=float).reshape(-1, 3) * flip + 0.0  # no -0.0
     s = spec.initial_state
     x0 = np.concatenate([np.asarray(s.position_m) * flip, np.deg2rad(s.attitude_deg),
                          s.velocity_m_s, np.deg2rad(s.angular_rate_deg_s)]).astype(float)

@@ -1,0 +1,131 @@
+"""The ``auvguide`` command line.
+
+Exit codes: 0 success (every waypoint hit), 1 a waypoint missed or the run stopped
+early, 2 bad input (one line naming the file, the field and the problem).
+"""
+
+import sys
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from .errors import InputError
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+                  help="Nonlinear PD guidance of AUVs through 3-D waypoints (Chen & Lu), on a 6-DOF simulator.")
+out = Console()
+err = Console(stderr=True)
+
+
+def fail_input(error):
+    """Report a user error in one line and exit 2."""
+    err.print(f"[bold red]error:[/] {error}", highlight=False, soft_wrap=True)
+    raise typer.Exit(2)
+
+
+@app.command()
+def vehicles(name: Optional[str] = typer.Argument(None, help="A built-in vehicle name or a vehicle file.")):
+    """List the built-in vehicles, or show one with its units and sources."""
+    from .vehicles import builtin_vehicles, load_vehicle
+
+    try:
+        if name is None:
+            table = Table("vehicle", "description", box=None)
+            for n in builtin_vehicles():
+                table.add_row(n, load_vehicle(n).description)
+            out.print(table)
+            return
+        v = load_vehicle(name)
+    except InputError as e:
+        fail_input(e)
+    out.print(f"[bold]{v.name}[/]  ({v.path})\n{v.description}\n")
+    table = Table("parameter", "value", "unit", "source", box=None, show_lines=False)
+    for pname, p in v.parameters.items():
+        value = np.array2string(np.asarray(p.value, dtype=float), precision=4, suppress_small=True,
+                                max_line_width=60)
+        source = ("[yellow]ASSUMPTION[/] " if p.assumption and "ASSUMPTION" not in p.source else "") + p.source
+        table.add_row(pname, value, p.unit, source)
+    out.print(table)
+
+
+@app.command()
+def missions():
+    """List the built-in missions."""
+    from .missions import builtin_missions, load_mission
+
+    table = Table("mission", "waypoints", "reference", "current", "description", box=None)
+    for n in builtin_missions():
+        m = load_mission(n)
+        table.add_row(n, str(len(m.waypoints)), m.spec.reference.mode, m.spec.current.model,
+                      m.spec.description)
+    out.print(table)
+
+
+def _progress_bar():
+    return Progress(TextColumn("[bold]{task.description}"), BarColumn(),
+                    TextColumn("{task.fields[sim_time]:>8.1f} s simulated, {task.fields[hits]} hit"),
+                    TimeElapsedColumn(), console=err, transient=True)
+
+
+def run_table(result):
+    """The end-of-run table: waypoint, position, hit time, closest distance, hit or missed."""
+    table = Table("#", "north (m)", "east (m)", "down (m)", "hit time (s)", "closest (m)", "",
+                  title=f"{result.mission} on {result.vehicle}; current: {result.current_model}")
+    for i, wp in enumerate(result.waypoints):
+        hit = bool(result.hit[i])
+        table.add_row(str(i + 1), f"{wp[0]:.2f}", f"{wp[1]:.2f}", f"{wp[2]:.2f}",
+                      f"{result.hit_time[i]:.2f}" if hit else "-",
+                      f"{result.closest[i]:.4f}" if np.isfinite(result.closest[i]) else "-",
+                      "[green]hit[/]" if hit else "[red]missed[/]")
+    return table
+
+
+@app.command()
+def run(
+    mission: str = typer.Argument(..., help="A built-in mission (see `auvguide missions`) or a mission file."),
+    out_dir: Optional[Path] = typer.Option(None, "--out", help="Run folder (default: results/<mission>)."),
+    figures: bool = typer.Option(True, help="Write the figures."),
+):
+    """Run a mission; write the time series, summary.json and figures into the run folder."""
+    from .missions import load_mission
+    from .sim import simulate
+
+    try:
+        m = load_mission(mission)
+    except InputError as e:
+        fail_input(e)
+    folder = out_dir if out_dir is not None else Path("results") / m.name
+    with _progress_bar() as bar:
+        task = bar.add_task(m.name, total=m.loop.n_steps_max, sim_time=0.0, hits=0)
+
+        def progress(done, total, hits):
+            bar.update(task, completed=done, sim_time=done * m.loop.dt, hits=f"{hits}/{len(m.waypoints)}")
+
+        result = simulate(m, progress=progress)
+    result.save(folder)
+    written = []
+    if figures:
+        from .plots import make_figures
+
+        written = make_figures(result, folder)
+    out.print(run_table(result))
+    out.print(f"results: {folder}/ (timeseries.csv, summary.json, {len(written)} figures); "
+              f"{result.steps} steps in {result.wall_time_s:.2f} s")
+    if not result.ok:
+        missed = ", ".join(map(str, result.missed())) or "none"
+        err.print(f"[bold red]{result.message}[/] at t = {result.final_time:.2f} s; missed waypoints: {missed}")
+        raise typer.Exit(1)
+
+
+def main():
+    """Console-script entry point."""
+    try:
+        app()
+    except InputError as e:  # raised outside a command's own handling
+        err.print(f"error: {e}", highlight=False)
+        sys.exit(2)
