@@ -7,10 +7,10 @@ Units are fixed per parameter (no conversion is done; a wrong unit is an error).
 
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Optional, Union
+from typing import Annotated, Optional, Union
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, FiniteFloat, ValidationInfo, field_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator
 
 from ..core.kinetics import rigid_body_mass
 from ..core.model import make_model
@@ -19,6 +19,8 @@ from ..errors import InputError
 
 FOLDER = Path(__file__).parent
 
+# Strict: a YAML string ("188.43") or bool (yes/true -> 1.0) is not a number; ints are fine.
+FiniteFloat = Annotated[float, Field(strict=True, allow_inf_nan=False)]
 Vector = list[FiniteFloat]
 Matrix = list[list[FiniteFloat]]
 
@@ -32,6 +34,21 @@ class Parameter(BaseModel):
     source: str
     assumption: bool = False
     note: Optional[str] = None
+
+    @field_validator("value", mode="before")
+    @classmethod
+    def _numbers(cls, value):
+        """Name the bad entry (a NaN in a matrix would otherwise read 'should be a valid number')."""
+        def check(x, where):
+            if isinstance(x, list):
+                for i, xi in enumerate(x):
+                    check(xi, f"{where}[{i}]")
+            elif isinstance(x, bool) or not isinstance(x, (int, float)):
+                raise ValueError(f"expected a number{' at ' + where if where else ''}, got {x!r}")
+            elif not np.isfinite(x):
+                raise ValueError(f"expected a finite number{' at ' + where if where else ''}, got {x!r}")
+        check(value, "")
+        return value
 
 
 # name -> (unit, shape) where shape is "scalar", 3, "3x3" or "6x6"
