@@ -16,6 +16,7 @@ import numpy as np
 
 from auvguide.core.open_loop import run_open_loop
 from auvguide.core.status import FINISHED
+from auvguide.core.workspace import make_workspace
 from auvguide.vehicles import load_vehicle
 
 DT = 0.01
@@ -31,8 +32,9 @@ def main():
     def timed(n_steps):
         t_out = np.empty(n_steps + 1)
         x_out = np.empty((n_steps + 1, 12))
+        ws = make_workspace()
         start = time.perf_counter()
-        status, steps, n_rec = run_open_loop(model, x0, tau, v_c, DT, n_steps, 1, t_out, x_out)
+        status, steps, n_rec = run_open_loop(model, x0, tau, v_c, DT, n_steps, 1, t_out, x_out, ws)
         elapsed = time.perf_counter() - start
         assert status == FINISHED and steps == n_steps and n_rec == n_steps + 1
         assert np.isfinite(x_out[-1]).all()

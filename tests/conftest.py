@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from auvguide.core.model import make_model
+from auvguide.core.workspace import make_workspace
 from auvguide.core.open_loop import run_open_loop
 from auvguide.vehicles import load_vehicle
 
@@ -39,7 +40,7 @@ def run_kernel(model, x0, tau, dt, n_steps, record_every=1, v_c_n=(0.0, 0.0, 0.0
     x = np.empty((n_rec, 12))
     status, steps, n = run_open_loop(model, np.asarray(x0, dtype=float), tau,
                                      np.asarray(v_c_n, dtype=float), float(dt), int(n_steps),
-                                     int(record_every), t, x)
+                                     int(record_every), t, x, make_workspace())
     return int(status), int(steps), t[:n], x[:n]
 
 

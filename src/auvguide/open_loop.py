@@ -6,6 +6,7 @@ import numpy as np
 
 from .core.open_loop import run_open_loop
 from .core.status import FINISHED, MESSAGES
+from .core.workspace import make_workspace
 from .errors import InputError
 from .vehicles import load_vehicle
 
@@ -72,5 +73,5 @@ def simulate_open_loop(vehicle, x0, tau, t_final, dt, current_ned=(0.0, 0.0, 0.0
     t_out = np.empty(n_rec)
     x_out = np.empty((n_rec, 12))
     status, _, n = run_open_loop(vehicle.model(), x0, stages, np.asarray(current_ned, dtype=float),
-                                 float(dt), n_steps, int(record_every), t_out, x_out)
+                                 float(dt), n_steps, int(record_every), t_out, x_out, make_workspace())
     return OpenLoopResult(t_out[:n], x_out[:n], int(status), MESSAGES[int(status)])

@@ -5,6 +5,8 @@ import time
 
 import numpy as np
 
+from .core.records import replace_record
+from .core.workspace import make_workspace
 from .core.closed_loop import Outcome, empty_record, run_closed_loop
 from .core.status import MESSAGES
 from .missions import load_mission
@@ -23,11 +25,12 @@ def allocate(mission, record=True):
 
 def run_kernel(mission, rec, out, record=True):
     """Call the core loop for mission. Returns (status, steps, samples)."""
-    loop = mission.loop if record else mission.loop._replace(record_every=0)
+    loop = mission.loop if record else replace_record(mission.loop, record_every=0)
     rng = np.random.default_rng(mission.seed)
     status, steps, n = run_closed_loop(
         mission.vehicle.model(), mission.controller_vehicle.model(), mission.gains,
-        mission.guidance, mission.waypoints, mission.current, rng, loop, mission.x0, rec, out)
+        mission.guidance, mission.waypoints, mission.current, rng, loop, mission.x0, rec, out,
+        make_workspace(), make_workspace())
     return int(status), int(steps), int(n)
 
 

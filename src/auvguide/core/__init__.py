@@ -22,13 +22,13 @@ from .earth_frame import (
     earth_mass,
     earth_restoring,
 )
-from .law import Gains, computed_torque
+from .law import Gains, computed_torque, make_gains
 from .model import VehicleModel, make_model
 
 __all__ = [
     "attitude_transform", "jacobian", "jacobian_dot", "jacobian_inverse", "rotation_matrix",
     "skew", "wrap_angle", "coriolis_matrix", "potential_energy", "restoring_forces",
     "rigid_body_mass", "computed_torque_earth", "earth_coriolis", "earth_damping",
-    "earth_force", "earth_mass", "earth_restoring", "Gains", "computed_torque",
+    "earth_force", "earth_mass", "earth_restoring", "Gains", "computed_torque", "make_gains",
     "VehicleModel", "make_model",
 ]

@@ -3,7 +3,8 @@
 Per plant step k (t = k dt):
  1. waypoint logic: the active waypoint is *hit* the first time ||p - p_wp|| < R;
     the next one becomes active then (smooth mode: once the reference has also
-    arrived at it); the integral of the law is reset on each switch;
+    arrived at it, with the vehicle inside R at that moment); the integral of the
+    law is reset on each switch;
  2. every ``control_every`` steps: reference, law, optional saturation; the body
     force is then held (zero-order hold) until the next control sample. With
     ``continuous`` the law is evaluated at every RK4 stage instead (validation);
@@ -14,21 +15,23 @@ Per plant step k (t = k dt):
 from collections import namedtuple
 
 import numpy as np
-from numba import njit
+from .jit import kernel
 
-from .current import advance_current, current_velocity_into, init_current
+from .current import GAUSS_MARKOV, advance_current, current_velocity_into, init_current, step_coefficients_into
 from .guidance import SMOOTH, init_reference, leg_arrived, start_leg, update_reference, REF_STATE_SIZE
-from .kinematics import eta_dot_into, jacobian_inverse_into, pitch_is_singular
+from .kinematics import attitude_trig_into, eta_dot_into, pitch_is_singular, rotation_from_trig
 from .law import computed_torque_into, pd_acceleration_into, tracking_error_into
 from .plant import plant_derivative, rk4_step
 from .status import FINISHED, NON_FINITE, PITCH_SINGULAR, TIME_LIMIT
-from .workspace import make_workspace
 
-LoopSettings = namedtuple(
-    "LoopSettings",
-    ["dt", "n_steps_max", "control_every", "continuous", "record_every",
-     "saturate", "tau_max", "feedforward_current", "stop_when_done"],
-)
+LoopSettings = np.dtype([
+    ("dt", "f8"), ("n_steps_max", "i8"), ("control_every", "i8"), ("continuous", "?"),
+    ("record_every", "i8"), ("saturate", "?"), ("tau_max", "f8", (6,)),
+    ("feedforward_current", "?"), ("stop_when_done", "?"),
+])
+"""Loop settings: step dt (s), the step budget, the control period in steps, continuous
+control (law at every RK4 stage), recording period in steps (0: none), saturation and
+its per-axis limits (N, N m), current feed-forward, and whether to stop once all are hit."""
 
 Record = namedtuple("Record", ["t", "x", "eta_d", "e", "tau", "tau_eta", "v_c", "active"])
 Record.__doc__ = """Recorded series, preallocated by the caller: t (n), x (n, 12), eta_d, e, tau,
@@ -40,22 +43,22 @@ totals (2): [control effort integral of ||tau|| dt (N s), max ||e_p|| when a way
 released (m)], progress (1, int64): steps done so far, updated as the run goes."""
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def empty_record(n):
     """A Record of n samples (n may be 0 when nothing is recorded)."""
     return Record(np.empty(n), np.empty((n, 12)), np.empty((n, 6)), np.empty((n, 6)),
                   np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 3)), np.empty(n, np.int64))
 
 
-@njit(cache=True, nogil=True)
+@kernel(inline="always")
 def _law(ctrl, gains, loop, x, eta_d, eta_d_dot, eta_d_ddot, integral, v_c, wsc, sat, tau):
     """tau from the law at state x, saturated when asked (sat[i] = 1 where clipped)."""
     eta = x[:6]
     nu = x[6:]
-    eta_dot_into(eta, nu, wsc.xs[:6])
+    eta_dot_into(eta, nu, wsc.eta_dot)
     tracking_error_into(eta, eta_d, wsc.e)
-    pd_acceleration_into(wsc.e, wsc.xs[:6], eta_d_dot, eta_d_ddot, integral, gains, wsc.a)
-    known = wsc.xs[6:9]
+    pd_acceleration_into(wsc.e, wsc.eta_dot, eta_d_dot, eta_d_ddot, integral, gains, wsc.a)
+    known = wsc.xs[:3]
     for i in range(3):
         known[i] = v_c[i] if loop.feedforward_current else 0.0
     computed_torque_into(ctrl, eta, nu, wsc.a, known, wsc, tau)
@@ -66,7 +69,7 @@ def _law(ctrl, gains, loop, x, eta_d, eta_d_dot, eta_d_ddot, integral, v_c, wsc,
             sat[i] = 1
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def _rk4_continuous(plant, ctrl, gains, loop, x, eta_d, eta_d_dot, eta_d_ddot, integral,
                     v_c, ws, wsc, sat, tau_stage, x_next):
     """One RK4 step with the law evaluated at every stage (no zero-order hold)."""
@@ -85,29 +88,33 @@ def _rk4_continuous(plant, ctrl, gains, loop, x, eta_d, eta_d_dot, eta_d_ddot, i
         x_next[i] = x[i] + dt / 6.0 * (ws.k1[i] + 2.0 * ws.k2[i] + 2.0 * ws.k3[i] + ws.k4[i])
 
 
-@njit(cache=True, nogil=True)
-def _record(rec, n, t, x, eta_d, e, tau, v_c, active, jinv):
-    """Store one sample; tau_eta = J^-T tau."""
+@kernel(inline="always")
+def _record(rec, n, t, x, eta_d, e, tau, v_c, active, ws):
+    """Store one sample; tau_eta = J^-T tau = [R tau_lin; T^-T tau_ang] (T^-1 as in Fossen eq. 2.31)."""
     rec.t[n] = t
     rec.x[n, :] = x
     rec.eta_d[n, :] = eta_d
     rec.e[n, :] = e
     rec.tau[n, :] = tau
-    jacobian_inverse_into(x[:6], jinv)
-    for i in range(6):
-        acc = 0.0
-        for j in range(6):
-            acc += jinv[j, i] * tau[j]
-        rec.tau_eta[n, i] = acc
+    trig, rot = ws.trig, ws.rot
+    attitude_trig_into(x[:6], trig)
+    rotation_from_trig(trig, rot)
+    for i in range(3):
+        rec.tau_eta[n, i] = rot[i, 0] * tau[0] + rot[i, 1] * tau[1] + rot[i, 2] * tau[2]
+    cphi, sphi, cth, sth = trig[0], trig[1], trig[2], trig[3]
+    k, m, nn = tau[3], tau[4], tau[5]
+    # T^-1 = [[1, 0, -s_th], [0, c_phi, c_th s_phi], [0, -s_phi, c_th c_phi]]; tau_ang = T^-T tau
+    rec.tau_eta[n, 3] = k
+    rec.tau_eta[n, 4] = cphi * m - sphi * nn
+    rec.tau_eta[n, 5] = -sth * k + cth * sphi * m + cth * cphi * nn
     rec.v_c[n, :] = v_c
     rec.active[n] = active
 
 
-@njit(cache=True, nogil=True)
-def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0, rec, out):
-    """Run one mission. Returns (status, steps_done, samples_recorded)."""
-    ws = make_workspace()
-    wsc = make_workspace()
+@kernel()
+def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0, rec, out, ws, wsc):
+    """Run one mission. ws, wsc: workspace records (plant's, controller's).
+    Returns (status, steps_done, samples_recorded)."""
     x = x0.copy()
     x_next = np.empty(12)
     eta_d = np.zeros(6)
@@ -131,6 +138,9 @@ def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0
     out.totals[:] = 0.0
     init_reference(ref, x0, waypoints[0])
     init_current(current, cur)
+    gm_phi = np.empty(3)
+    gm_std = np.empty(3)
+    step_coefficients_into(current, dt, gm_phi, gm_std)
     current_velocity_into(cur, v_c)
 
     active = 0
@@ -149,7 +159,7 @@ def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0
                 out.hit_time[active] = t
             if np.isnan(out.hit_time[active]):
                 break
-            if guide.mode == SMOOTH and not leg_arrived(guide, ref, t):
+            if guide.mode == SMOOTH and not (d < guide.acceptance_radius and leg_arrived(guide, ref, t)):
                 break
             out.totals[1] = max(out.totals[1], d)
             active += 1
@@ -168,7 +178,7 @@ def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0
                                   gains.integral_limit[i])
         # 3. record, stop
         if loop.record_every > 0 and k % loop.record_every == 0:
-            _record(rec, n_rec, t, x, eta_d, e, tau, v_c, min(active, n_wp - 1), ws.jinv)
+            _record(rec, n_rec, t, x, eta_d, e, tau, v_c, min(active, n_wp - 1), ws)
             n_rec += 1
         if done and loop.stop_when_done:
             status = FINISHED
@@ -200,8 +210,9 @@ def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0
             status = NON_FINITE
             break
         x[:] = x_next
-        advance_current(current, cur, dt, rng)
-        current_velocity_into(cur, v_c)
+        if current.model == GAUSS_MARKOV:
+            advance_current(current, cur, gm_phi, gm_std, rng)
+            current_velocity_into(cur, v_c)
         k += 1
         if (k & 4095) == 0:
             out.progress[0] = k

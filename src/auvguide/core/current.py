@@ -11,20 +11,19 @@ is advanced by its exact discretisation over a step h:
 (x+ = x + sqrt(q h) n for mu = 0), then clipped. Its stationary variance is q / (2 mu).
 """
 
-from collections import namedtuple
-
 import numpy as np
-from numba import njit
+from .jit import kernel
 
 NONE = 0
 CONSTANT = 1
 GAUSS_MARKOV = 2
 
-CurrentSettings = namedtuple("CurrentSettings", ["model", "mean", "mu", "q", "lower", "upper"])
-CurrentSettings.__doc__ = """Each field but model is shape (3,) over (V_c [m/s], beta_c [rad], alpha_c [rad])."""
+CurrentSettings = np.dtype([("model", "i8"), ("mean", "f8", (3,)), ("mu", "f8", (3,)),
+                            ("q", "f8", (3,)), ("lower", "f8", (3,)), ("upper", "f8", (3,))])
+"""Each field but model is shape (3,) over (V_c [m/s], beta_c [rad], alpha_c [rad])."""
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def current_velocity_into(state, out):
     """v_c in {n} from state = (V_c, beta_c, alpha_c)."""
     speed, beta, alpha = state[0], state[1], state[2]
@@ -33,25 +32,31 @@ def current_velocity_into(state, out):
     out[2] = speed * np.sin(alpha)
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def init_current(settings, state):
     """The current starts at its mean (zero for model NONE)."""
     for i in range(3):
         state[i] = settings.mean[i] if settings.model != NONE else 0.0
 
 
-@njit(cache=True, nogil=True)
-def advance_current(settings, state, h, rng):
-    """Advance the Gauss-Markov state by h (constant and none stay as they are)."""
-    if settings.model != GAUSS_MARKOV:
-        return
+@kernel()
+def step_coefficients_into(settings, h, phi, std):
+    """phi = exp(-mu h) and the noise std of one step h, per variable (computed once per run)."""
     for i in range(3):
         mu = settings.mu[i]
         if mu > 0.0:
-            phi = np.exp(-mu * h)
-            std = np.sqrt(settings.q[i] * (1.0 - phi * phi) / (2.0 * mu))
+            phi[i] = np.exp(-mu * h)
+            std[i] = np.sqrt(settings.q[i] * (1.0 - phi[i] * phi[i]) / (2.0 * mu))
         else:
-            phi = 1.0
-            std = np.sqrt(settings.q[i] * h)
-        x = settings.mean[i] + phi * (state[i] - settings.mean[i]) + std * rng.standard_normal()
+            phi[i] = 1.0
+            std[i] = np.sqrt(settings.q[i] * h)
+
+
+@kernel()
+def advance_current(settings, state, phi, std, rng):
+    """Advance the Gauss-Markov state by one step (constant and none stay as they are)."""
+    if settings.model != GAUSS_MARKOV:
+        return
+    for i in range(3):
+        x = settings.mean[i] + phi[i] * (state[i] - settings.mean[i]) + std[i] * rng.standard_normal()
         state[i] = min(max(x, settings.lower[i]), settings.upper[i])

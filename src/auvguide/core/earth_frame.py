@@ -9,13 +9,13 @@ Hydrodynamic terms are taken without current (nu_r = nu).
 """
 
 import numpy as np
-from numba import njit
+from .jit import kernel
 
 from .kinematics import jacobian, jacobian_dot, jacobian_inverse
 from .kinetics import coriolis_matrix, restoring_forces
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def _damping_matrix(D_lin, D_quad, nu):
     """D(nu) = D_lin + D_quad diag(|nu|)."""
     out = D_lin.copy()
@@ -25,14 +25,14 @@ def _damping_matrix(D_lin, D_quad, nu):
     return out
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def earth_mass(M, eta):
     """M_eta(eta) = J^-T M J^-1, 6x6."""
     jinv = jacobian_inverse(eta)
     return jinv.T @ M @ jinv
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def earth_coriolis(model, eta, nu):
     """C_eta(nu, eta) = J^-T [C_RB(nu) + C_A(nu) - M J^-1 J_dot] J^-1, 6x6."""
     jinv = jacobian_inverse(eta)
@@ -40,26 +40,26 @@ def earth_coriolis(model, eta, nu):
     return jinv.T @ (c - model.M @ jinv @ jacobian_dot(eta, nu)) @ jinv
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def earth_damping(model, eta, nu):
     """D_eta(nu, eta) = J^-T D(nu) J^-1, 6x6."""
     jinv = jacobian_inverse(eta)
     return jinv.T @ _damping_matrix(model.D_lin, model.D_quad, nu) @ jinv
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def earth_restoring(model, eta):
     """g_eta(eta) = J^-T g(eta), 6."""
     return jacobian_inverse(eta).T @ restoring_forces(eta, model.W, model.B, model.r_g, model.r_b)
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def earth_force(eta, tau):
     """tau_eta = J^-T tau: body forces and moments expressed in the earth frame, 6."""
     return jacobian_inverse(eta).T @ tau
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def computed_torque_earth(model, eta, nu, a):
     """The law in earth form: tau = J^T (M_eta a + C_eta eta_dot + D_eta eta_dot + g_eta)."""
     eta_dot = jacobian(eta) @ nu

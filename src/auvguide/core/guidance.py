@@ -15,10 +15,8 @@ Modes:
   eta_d, eta_d_dot and eta_d_ddot are consistent.
 """
 
-from collections import namedtuple
-
 import numpy as np
-from numba import njit
+from .jit import kernel
 
 from .kinematics import wrap_angle
 
@@ -26,11 +24,14 @@ FIXED = 0
 PAPER = 1
 SMOOTH = 2
 
-GuidanceSettings = namedtuple(
-    "GuidanceSettings",
-    ["mode", "acceptance_radius", "hold_radius", "max_pitch", "cruise_speed",
-     "max_acceleration", "attitude_omega", "attitude_zeta", "fixed_eta_d"],
-)
+GuidanceSettings = np.dtype([
+    ("mode", "i8"), ("acceptance_radius", "f8"), ("hold_radius", "f8"), ("max_pitch", "f8"),
+    ("cruise_speed", "f8"), ("max_acceleration", "f8"), ("attitude_omega", "f8"),
+    ("attitude_zeta", "f8"), ("fixed_eta_d", "f8", (6,)),
+])
+"""Reference settings, SI and radians: the mode, the acceptance radius R (m), the LOS hold
+radius (m), the pitch bound (rad), the smooth mode's cruise speed (m/s), acceleration limit
+(m/s^2) and attitude filter (rad/s, -), and eta_d of the FIXED mode."""
 
 # layout of the reference state vector
 SEG_START = 0      # 3: where the current leg starts
@@ -46,7 +47,7 @@ PSI_F_DOT = 13
 REF_STATE_SIZE = 14
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def los_angles(p, wp, hold_radius, max_pitch, theta_prev, psi_prev):
     """(theta_d, psi_d) by line of sight from p to wp, held inside hold_radius, pitch bounded."""
     dx, dy, dz = wp[0] - p[0], wp[1] - p[1], wp[2] - p[2]
@@ -58,7 +59,7 @@ def los_angles(p, wp, hold_radius, max_pitch, theta_prev, psi_prev):
     return theta, psi
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def trapezoid_profile(length, v_max, a_max, tau):
     """Arc length s, speed and acceleration at time tau along a rest-to-rest leg.
 
@@ -83,7 +84,7 @@ def trapezoid_profile(length, v_max, a_max, tau):
     return length, 0.0, 0.0, True
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def start_leg(ref, p_from, p_to, t):
     """Begin a new leg of the smooth reference from p_from (at rest) to p_to at time t."""
     length = 0.0
@@ -99,7 +100,7 @@ def start_leg(ref, p_from, p_to, t):
     ref[SEG_T0] = t
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def init_reference(ref, x0, first_wp):
     """Reference state at t = 0: held angles and filters at the initial attitude, leg to first_wp."""
     ref[THETA_HELD] = x0[4]
@@ -111,14 +112,14 @@ def init_reference(ref, x0, first_wp):
     start_leg(ref, x0[:3], first_wp, 0.0)
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def leg_arrived(settings, ref, t):
     """True when the smooth position reference has reached the end of its leg."""
     return trapezoid_profile(ref[SEG_LEN], settings.cruise_speed, settings.max_acceleration,
                              t - ref[SEG_T0])[3]
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def update_reference(settings, ref, p, wp, t, dt_c, eta_d, eta_d_dot, eta_d_ddot):
     """Fill eta_d, eta_d_dot, eta_d_ddot at time t for vehicle position p and active waypoint wp.
 
@@ -157,7 +158,7 @@ def update_reference(settings, ref, p, wp, t, dt_c, eta_d, eta_d_dot, eta_d_ddot
     _attitude_filter(settings, ref, PSI_F, psi_los, dt_c, 5, eta_d, eta_d_dot, eta_d_ddot)
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def _attitude_filter(settings, ref, k, target, dt_c, axis, eta_d, eta_d_dot, eta_d_ddot):
     """x_ddot = w^2 wrap(target - x) - 2 zeta w x_dot, advanced by semi-implicit Euler."""
     w, z = settings.attitude_omega, settings.attitude_zeta

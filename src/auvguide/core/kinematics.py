@@ -11,19 +11,19 @@ public functions raise ``ValueError`` there, the loop checks
 """
 
 import numpy as np
-from numba import njit
+from .jit import kernel
 
 # |cos(theta)| below this (theta within 1 deg of +-90 deg) is treated as singular.
 COS_THETA_MIN = np.cos(np.deg2rad(89.0))
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def pitch_is_singular(theta):
     """True when theta is within 1 deg of +-90 deg, where T(Theta) blows up."""
     return abs(np.cos(theta)) < COS_THETA_MIN
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def skew(a):
     """S(a) with S(a) b = a x b (Fossen 2021, eq. 2.9)."""
     s = np.zeros((3, 3))
@@ -36,12 +36,20 @@ def skew(a):
     return s
 
 
-@njit(cache=True, nogil=True)
-def rotation_into(phi, theta, psi, out):
+@kernel()
+def attitude_trig_into(eta, trig):
+    """trig = [cos phi, sin phi, cos theta, sin theta, cos psi, sin psi], shared by the kernels."""
+    trig[0] = np.cos(eta[3])
+    trig[1] = np.sin(eta[3])
+    trig[2] = np.cos(eta[4])
+    trig[3] = np.sin(eta[4])
+    trig[4] = np.cos(eta[5])
+    trig[5] = np.sin(eta[5])
+
+
+@kernel()
+def _rotation(cphi, sphi, cth, sth, cpsi, spsi, out):
     """R(Theta) = Rz(psi) Ry(theta) Rx(phi), {b} to {n} (Fossen 2021, eq. 2.18)."""
-    cphi, sphi = np.cos(phi), np.sin(phi)
-    cth, sth = np.cos(theta), np.sin(theta)
-    cpsi, spsi = np.cos(psi), np.sin(psi)
     out[0, 0] = cpsi * cth
     out[0, 1] = -spsi * cphi + cpsi * sth * sphi
     out[0, 2] = spsi * sphi + cpsi * cphi * sth
@@ -53,7 +61,29 @@ def rotation_into(phi, theta, psi, out):
     out[2, 2] = cth * cphi
 
 
-@njit(cache=True, nogil=True)
+@kernel()
+def rotation_from_trig(trig, out):
+    """R(Theta) from the shared trig values."""
+    _rotation(trig[0], trig[1], trig[2], trig[3], trig[4], trig[5], out)
+
+
+@kernel()
+def rotation_into(phi, theta, psi, out):
+    """R(Theta) written into out (3x3)."""
+    _rotation(np.cos(phi), np.sin(phi), np.cos(theta), np.sin(theta), np.cos(psi), np.sin(psi), out)
+
+
+@kernel()
+def euler_rates_from_trig(trig, omega, out):
+    """Theta_dot = T(Theta) omega (Fossen 2021, eq. 2.29); the caller checks the singularity."""
+    cphi, sphi, cth, sth = trig[0], trig[1], trig[2], trig[3]
+    qs = omega[1] * sphi + omega[2] * cphi
+    out[0] = omega[0] + qs * sth / cth
+    out[1] = omega[1] * cphi - omega[2] * sphi
+    out[2] = qs / cth
+
+
+@kernel()
 def rotation_matrix(phi, theta, psi):
     """R(Theta), 3x3 (Fossen 2021, eq. 2.18)."""
     out = np.empty((3, 3))
@@ -61,7 +91,7 @@ def rotation_matrix(phi, theta, psi):
     return out
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def attitude_transform(phi, theta):
     """T(Theta) with Theta_dot = T omega (Fossen 2021, eq. 2.29); raises at theta = +-90 deg."""
     if pitch_is_singular(theta):
@@ -79,7 +109,7 @@ def attitude_transform(phi, theta):
     return t
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def jacobian(eta):
     """J(eta) = diag(R, T), 6x6 (Fossen 2021, eq. 2.40)."""
     out = np.zeros((6, 6))
@@ -88,7 +118,7 @@ def jacobian(eta):
     return out
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def jacobian_inverse_into(eta, out):
     """J^-1 = diag(R^T, T^-1), analytic (Fossen 2021, eq. 2.31); T^-1 needs no division."""
     phi, theta = eta[3], eta[4]
@@ -110,7 +140,7 @@ def jacobian_inverse_into(eta, out):
     out[5, 5] = cth * cphi
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def jacobian_inverse(eta):
     """J(eta)^-1, 6x6, analytic."""
     out = np.empty((6, 6))
@@ -118,7 +148,7 @@ def jacobian_inverse(eta):
     return out
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def eta_dot_into(eta, nu, out):
     """eta_dot = J(eta) nu without forming J; the caller checks the pitch singularity."""
     phi, theta, psi = eta[3], eta[4], eta[5]
@@ -135,7 +165,7 @@ def eta_dot_into(eta, nu, out):
     out[5] = qs / cth
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def jacobian_dot_into(eta, nu, out):
     """J_dot = diag(R S(omega), T_dot) along the motion (Fossen 2021, eq. 2.56, 2.29)."""
     phi, theta = eta[3], eta[4]
@@ -164,7 +194,7 @@ def jacobian_dot_into(eta, nu, out):
     out[5, 5] = (-sphi * phi_dot + cphi * tth * theta_dot) / cth
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def jacobian_dot(eta, nu):
     """J_dot(eta, nu), 6x6; raises at theta = +-90 deg."""
     if pitch_is_singular(eta[4]):
@@ -174,7 +204,7 @@ def jacobian_dot(eta, nu):
     return out
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def wrap_angle(a):
     """Smallest signed angle, in (-pi, pi]."""
     w = (a + np.pi) % (2.0 * np.pi) - np.pi

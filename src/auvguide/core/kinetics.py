@@ -11,12 +11,12 @@ Damping is ``D(nu_r) nu_r = D_lin nu_r + D_quad (|nu_r| o nu_r)``.
 """
 
 import numpy as np
-from numba import njit
+from .jit import kernel
 
-from .kinematics import skew
+from .kinematics import attitude_trig_into, skew
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def rigid_body_mass(m, r_g, I_o):
     """M_RB = [[m I, -m S(r_g)], [m S(r_g), I_o]], inertia about CO (Fossen 2021, eq. 3.44)."""
     out = np.zeros((6, 6))
@@ -30,7 +30,7 @@ def rigid_body_mass(m, r_g, I_o):
     return out
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def coriolis_matrix(M, nu):
     """C(nu) = [[0, -S(a1)], [-S(a1), -S(a2)]], a = M nu, skew-symmetric (Fossen 2021, eq. 3.46)."""
     a = M @ nu
@@ -45,7 +45,7 @@ def coriolis_matrix(M, nu):
     return out
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def add_coriolis_times(M, nu, out):
     """out += C(nu) nu in Kirchhoff form, without forming C."""
     a0 = a1 = a2 = a3 = a4 = a5 = 0.0
@@ -67,9 +67,13 @@ def add_coriolis_times(M, nu, out):
     out[5] += u * a1 - v * a0 + p * a4 - q * a3
 
 
-@njit(cache=True, nogil=True)
-def add_damping_times(D_lin, D_quad, nu_r, out):
-    """out += D_lin nu_r + D_quad (|nu_r| o nu_r)."""
+@kernel()
+def add_damping_times(D_lin, D_quad, nu_r, out, diagonal=False):
+    """out += D_lin nu_r + D_quad (|nu_r| o nu_r); diagonal=True reads only the diagonals."""
+    if diagonal:
+        for i in range(6):
+            out[i] += (D_lin[i, i] + D_quad[i, i] * abs(nu_r[i])) * nu_r[i]
+        return
     for i in range(6):
         acc = 0.0
         for j in range(6):
@@ -77,11 +81,10 @@ def add_damping_times(D_lin, D_quad, nu_r, out):
         out[i] += acc
 
 
-@njit(cache=True, nogil=True)
-def add_restoring(eta, W, B, r_g, r_b, out):
+@kernel()
+def add_restoring_trig(trig, W, B, r_g, r_b, out):
     """out += g(eta), weight W at r_g and buoyancy B at r_b (Fossen 2021, eq. 4.6)."""
-    cphi, sphi = np.cos(eta[3]), np.sin(eta[3])
-    cth, sth = np.cos(eta[4]), np.sin(eta[4])
+    cphi, sphi, cth, sth = trig[0], trig[1], trig[2], trig[3]
     xg, yg, zg = r_g[0], r_g[1], r_g[2]
     xb, yb, zb = r_b[0], r_b[1], r_b[2]
     out[0] += (W - B) * sth
@@ -92,15 +95,17 @@ def add_restoring(eta, W, B, r_g, r_b, out):
     out[5] += -(xg * W - xb * B) * cth * sphi - (yg * W - yb * B) * sth
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def restoring_forces(eta, W, B, r_g, r_b):
     """g(eta), 6 (Fossen 2021, eq. 4.6)."""
     out = np.zeros(6)
-    add_restoring(eta, W, B, r_g, r_b, out)
+    trig = np.empty(6)
+    attitude_trig_into(eta, trig)
+    add_restoring_trig(trig, W, B, r_g, r_b, out)
     return out
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def potential_energy(eta, W, B, r_g, r_b):
     """U(eta) with g(eta) = J^T dU/deta: weight pulls r_g down (+z), buoyancy lifts r_b."""
     cphi, sphi = np.cos(eta[3]), np.sin(eta[3])
@@ -111,12 +116,13 @@ def potential_energy(eta, W, B, r_g, r_b):
     return -W * (eta[2] + zg) + B * (eta[2] + zb)
 
 
-@njit(cache=True, nogil=True)
-def hydro_forces_into(model, eta, nu, nu_r, out):
-    """out = C_RB(nu) nu + C_A(nu_r) nu_r + D(nu_r) nu_r + g(eta) (DESIGN.md §2)."""
+@kernel(inline="always")
+def hydro_forces_into(model, trig, nu, nu_r, out):
+    """out = C_RB(nu) nu + C_A(nu_r) nu_r + D(nu_r) nu_r + g(eta) (DESIGN.md §2); trig of eta."""
     for i in range(6):
         out[i] = 0.0
     add_coriolis_times(model.M_RB, nu, out)
-    add_coriolis_times(model.M_A, nu_r, out)
-    add_damping_times(model.D_lin, model.D_quad, nu_r, out)
-    add_restoring(eta, model.W, model.B, model.r_g, model.r_b, out)
+    if model.has_added_mass:
+        add_coriolis_times(model.M_A, nu_r, out)
+    add_damping_times(model.D_lin, model.D_quad, nu_r, out, model.diagonal_damping)
+    add_restoring_trig(trig, model.W, model.B, model.r_g, model.r_b, out)

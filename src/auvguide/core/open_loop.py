@@ -1,23 +1,22 @@
 """Open-loop RK4 runs: a vehicle under a prescribed body force tau(t)."""
 
 import numpy as np
-from numba import njit
+from .jit import kernel
 
 from .kinematics import pitch_is_singular
 from .plant import rk4_step
 from .status import FINISHED, NON_FINITE, PITCH_SINGULAR
-from .workspace import make_workspace
 
 
-@njit(cache=True, nogil=True)
-def run_open_loop(model, x0, tau_stages, v_c_n, dt, n_steps, record_every, t_out, x_out):
+@kernel()
+def run_open_loop(model, x0, tau_stages, v_c_n, dt, n_steps, record_every, t_out, x_out, ws):
     """Integrate n_steps of RK4 from x0.
 
     tau_stages has shape (n, 3, 6): tau at t, t + dt/2, t + dt for step k
     (n == 1: the same for every step). Every record_every-th state, the first
-    included, goes to t_out / x_out. Returns (status, steps_done, n_recorded).
+    included, goes to t_out / x_out; ws is a workspace.make_workspace() record.
+    Returns (status, steps_done, n_recorded).
     """
-    ws = make_workspace()
     x = x0.copy()
     x_next = np.empty(12)
     n_rec = 0

@@ -11,13 +11,13 @@ which is exact for a constant irrotational current (Fossen 2021, §8.1).
 """
 
 import numpy as np
-from numba import njit
+from .jit import kernel
 
-from .kinematics import rotation_into
+from .kinematics import attitude_trig_into, euler_rates_from_trig, rotation_from_trig
 from .kinetics import hydro_forces_into
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def current_in_body_into(rot, v_c_n, omega, nu_c, nu_c_dot):
     """nu_c = [R^T v_c; 0] and its derivative [-omega x R^T v_c; 0]."""
     for i in range(3):
@@ -30,32 +30,29 @@ def current_in_body_into(rot, v_c_n, omega, nu_c, nu_c_dot):
     nu_c_dot[2] = -(p * nu_c[1] - q * nu_c[0])
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def plant_derivative(model, x, tau, v_c_n, ws, xdot):
     """xdot = [J(eta) nu; nu_dot] for state x = [eta, nu] under body force tau."""
     eta = x[:6]
     nu = x[6:]
-    rot = ws.rot
-    rotation_into(eta[3], eta[4], eta[5], rot)
-    # eta_dot = J nu
+    rot, trig = ws.rot, ws.trig
+    attitude_trig_into(eta, trig)
+    rotation_from_trig(trig, rot)
+    # eta_dot = J nu = [R v; T omega]
     for i in range(3):
         xdot[i] = rot[i, 0] * nu[0] + rot[i, 1] * nu[1] + rot[i, 2] * nu[2]
-    cphi, sphi = np.cos(eta[3]), np.sin(eta[3])
-    cth, sth = np.cos(eta[4]), np.sin(eta[4])
-    qs = nu[4] * sphi + nu[5] * cphi
-    xdot[3] = nu[3] + qs * sth / cth
-    xdot[4] = nu[4] * cphi - nu[5] * sphi
-    xdot[5] = qs / cth
+    euler_rates_from_trig(trig, nu[3:], xdot[3:6])
     # nu_dot = M^-1 (tau - f(nu, nu_r) + M_A nu_c_dot)
     nu_c, nu_c_dot, nu_r, rhs = ws.nu_c, ws.nu_c_dot, ws.nu_r, ws.rhs
     current_in_body_into(rot, v_c_n, nu[3:], nu_c, nu_c_dot)
     for i in range(6):
         nu_r[i] = nu[i] - nu_c[i]
-    hydro_forces_into(model, eta, nu, nu_r, rhs)
+    hydro_forces_into(model, trig, nu, nu_r, rhs)
     for i in range(6):
         acc = tau[i] - rhs[i]
-        for j in range(3):
-            acc += model.M_A[i, j] * nu_c_dot[j]
+        if model.has_added_mass:
+            for j in range(3):
+                acc += model.M_A[i, j] * nu_c_dot[j]
         rhs[i] = acc
     for i in range(6):
         acc = 0.0
@@ -64,7 +61,7 @@ def plant_derivative(model, x, tau, v_c_n, ws, xdot):
         xdot[6 + i] = acc
 
 
-@njit(cache=True, nogil=True)
+@kernel()
 def rk4_step(model, x, tau_stages, v_c_n, dt, ws, x_next):
     """Classical RK4 over one step; tau_stages[0..2] is tau at t, t + dt/2, t + dt."""
     k1, k2, k3, k4, xs = ws.k1, ws.k2, ws.k3, ws.k4, ws.xs

@@ -1,23 +1,21 @@
 """Scratch arrays owned by one simulation, so the loop itself never allocates."""
 
-from collections import namedtuple
-
 import numpy as np
-from numba import njit
-
-Workspace = namedtuple(
-    "Workspace",
-    ["rot", "nu_c", "nu_c_dot", "nu_r", "rhs", "k1", "k2", "k3", "k4", "xs",
-     "jinv", "jdot", "a", "e", "tmp6", "tau_stages"],
-)
 
 
-@njit(cache=True, nogil=True)
+V6 = ("f8", (6,))
+V12 = ("f8", (12,))
+Workspace = np.dtype([
+    ("rot", "f8", (3, 3)), ("nu_c", *V6), ("nu_c_dot", *V6), ("nu_r", *V6), ("rhs", *V6),
+    ("k1", *V12), ("k2", *V12), ("k3", *V12), ("k4", *V12), ("xs", *V12),
+    ("jinv", "f8", (6, 6)), ("jdot", "f8", (6, 6)), ("a", *V6), ("e", *V6), ("tmp6", *V6),
+    ("tau_stages", "f8", (3, 6)), ("trig", *V6), ("eta_dot", *V6),
+])
+
+
 def make_workspace():
-    """Allocate every scratch array a closed- or open-loop run needs."""
-    return Workspace(
-        np.empty((3, 3)), np.empty(6), np.empty(6), np.empty(6), np.empty(6),
-        np.empty(12), np.empty(12), np.empty(12), np.empty(12), np.empty(12),
-        np.empty((6, 6)), np.empty((6, 6)), np.empty(6), np.empty(6), np.empty(6),
-        np.empty((3, 6)),
-    )
+    """Every scratch array a run needs, as one zeroed record.
+
+    Made by the Python caller and passed into the kernels: a record made inside a
+    kernel would point into an array numba may free while the record is still in use."""
+    return np.zeros(1, dtype=Workspace).view(np.recarray)[0]

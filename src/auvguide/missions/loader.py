@@ -9,7 +9,8 @@ from ..core import current as current_models
 from ..core import guidance as guidance_modes
 from ..core.closed_loop import LoopSettings
 from ..core.current import CurrentSettings
-from ..core.law import Gains
+from ..core.law import make_gains
+from ..core.records import make_record
 from ..datafile import builtin_names, read_yaml, resolve_builtin, validate
 from ..errors import InputError
 from ..vehicles import load_vehicle
@@ -32,10 +33,10 @@ class Mission:
     controller_vehicle: object = field(repr=False)
     waypoints: np.ndarray = field(repr=False)      # (n, 3) NED, m
     x0: np.ndarray = field(repr=False)             # (12,) [eta, nu]
-    gains: Gains = field(repr=False)
-    guidance: guidance_modes.GuidanceSettings = field(repr=False)
-    current: CurrentSettings = field(repr=False)
-    loop: LoopSettings = field(repr=False)
+    gains: np.record = field(repr=False)       # core.law.Gains
+    guidance: np.record = field(repr=False)    # core.guidance.GuidanceSettings
+    current: np.record = field(repr=False)     # core.current.CurrentSettings
+    loop: np.record = field(repr=False)        # core.closed_loop.LoopSettings
 
     @property
     def seed(self):
@@ -55,8 +56,7 @@ def gains_from_spec(g):
         w = np.asarray(g.natural_frequency_rad_s)
         z = np.asarray(g.damping_ratio)
         kp, kd = w * w, 2.0 * z * w
-    return Gains(kp.astype(float), kd.astype(float), np.asarray(g.integral_gain, dtype=float),
-                 np.asarray(g.integral_limit, dtype=float))
+    return make_gains(kp, kd, np.asarray(g.integral_gain), np.asarray(g.integral_limit))
 
 
 def current_from_spec(c):
@@ -64,9 +64,9 @@ def current_from_spec(c):
     procs = (c.speed_m_s, c.direction_deg, c.vertical_angle_deg)
     to_si = np.array([1.0, np.pi / 180.0, np.pi / 180.0])
     arr = lambda attr, scale: np.array([getattr(p, attr) for p in procs]) * scale
-    return CurrentSettings(
-        CURRENT_MODELS[c.model], arr("mean", to_si), arr("mu_per_s", 1.0),
-        arr("noise_intensity", to_si ** 2), arr("min", to_si), arr("max", to_si),
+    return make_record(
+        CurrentSettings, model=CURRENT_MODELS[c.model], mean=arr("mean", to_si), mu=arr("mu_per_s", 1.0),
+        q=arr("noise_intensity", to_si ** 2), lower=arr("min", to_si), upper=arr("max", to_si),
     )
 
 
@@ -83,10 +83,12 @@ def build_mission(spec, path):
     controller = controller.scaled(c.mass_scale, c.inertia_scale, c.damping_scale, c.added_mass_scale)
     r = spec.reference
     fixed = np.concatenate([waypoints[-1], np.deg2rad(r.fixed_attitude_deg)])
-    guide = guidance_modes.GuidanceSettings(
-        MODES[r.mode], spec.acceptance_radius_m, r.los_hold_radius_m, np.deg2rad(r.max_pitch_deg),
-        r.cruise_speed_m_s, r.max_acceleration_m_s2, r.attitude_bandwidth_rad_s,
-        r.attitude_damping_ratio, fixed)
+    guide = make_record(
+        guidance_modes.GuidanceSettings, mode=MODES[r.mode], acceptance_radius=spec.acceptance_radius_m,
+        hold_radius=r.los_hold_radius_m, max_pitch=np.deg2rad(r.max_pitch_deg),
+        cruise_speed=r.cruise_speed_m_s, max_acceleration=r.max_acceleration_m_s2,
+        attitude_omega=r.attitude_bandwidth_rad_s, attitude_zeta=r.attitude_damping_ratio,
+        fixed_eta_d=fixed)
     sim = spec.simulation
     control_every = 1
     if sim.control_period_s is not None:
@@ -97,11 +99,12 @@ def build_mission(spec, path):
     limits = vehicle.tau_limits
     if spec.saturation and limits is None:
         raise InputError(path, "saturation", f"vehicle '{vehicle.name}' gives no force_limits/moment_limits")
-    loop = LoopSettings(
-        float(sim.dt_s), int(np.ceil(sim.time_limit_s / sim.dt_s - 1e-9)), control_every,
-        sim.control == "continuous", int(sim.record_every), bool(spec.saturation),
-        limits if limits is not None else np.full(6, np.inf), bool(c.feedforward_current),
-        bool(sim.stop_when_done))
+    loop = make_record(
+        LoopSettings, dt=sim.dt_s, n_steps_max=int(np.ceil(sim.time_limit_s / sim.dt_s - 1e-9)),
+        control_every=control_every, continuous=sim.control == "continuous",
+        record_every=sim.record_every, saturate=spec.saturation,
+        tau_max=limits if limits is not None else np.full(6, np.inf),
+        feedforward_current=c.feedforward_current, stop_when_done=sim.stop_when_done)
     return Mission(spec.name, str(path), spec, vehicle, controller, waypoints, x0,
                    gains_from_spec(spec.gains), guide, current_from_spec(spec.current), loop)
 

@@ -92,6 +92,31 @@ class Process(Strict):
         return self
 
 
+class SpeedProcess(Process):
+    """Current speed, m/s; its bounds must not be negative."""
+
+    min: FiniteFloat = 0.0
+
+    @model_validator(mode="after")
+    def _non_negative(self):
+        if self.min < 0:
+            raise ValueError(f"min: a speed bound must not be negative, got {self.min}")
+        return self
+
+
+class VerticalAngleProcess(Process):
+    """Vertical angle alpha_c, deg, within [-90, 90]."""
+
+    min: FiniteFloat = -90.0
+    max: FiniteFloat = 90.0
+
+    @model_validator(mode="after")
+    def _within_vertical(self):
+        if self.min < -90.0 or self.max > 90.0:
+            raise ValueError("bounds must lie within [-90, 90] deg")
+        return self
+
+
 class Current(Strict):
     """Ocean current in {n}. Speed in m/s and (m/s)^2/s; angles in deg and deg^2/s.
 
@@ -100,17 +125,9 @@ class Current(Strict):
 
     model: Literal["none", "constant", "gauss_markov"] = "none"
     seed: int = 0
-    speed_m_s: Process = Process(min=0.0)
+    speed_m_s: SpeedProcess = SpeedProcess()
     direction_deg: Process = Process()
-    vertical_angle_deg: Process = Process(min=-90.0, max=90.0)
-
-    @model_validator(mode="after")
-    def _physical(self):
-        if self.speed_m_s.min < 0:
-            raise ValueError("speed_m_s.min: a speed bound must not be negative")
-        if not -90.0 <= self.vertical_angle_deg.min <= self.vertical_angle_deg.max <= 90.0:
-            raise ValueError("vertical_angle_deg bounds must lie within [-90, 90]")
-        return self
+    vertical_angle_deg: VerticalAngleProcess = VerticalAngleProcess()
 
 
 class Simulation(Strict):

@@ -1,0 +1,27 @@
+"""Parameter blocks as numpy structured records.
+
+The kernels take vehicle models, gains and settings as structured records: one
+block of memory with named fields (``model.M_inv[i, j]``, ``settings.dt``), read
+in place by numba with no reference counting per field, and plain numpy data
+to every other caller.
+"""
+
+import numpy as np
+
+
+def make_record(dtype, **values):
+    """A record of dtype with the given field values (every field must be given)."""
+    missing = set(dtype.names) - set(values)
+    if missing:
+        raise TypeError(f"missing fields: {sorted(missing)}")
+    arr = np.zeros(1, dtype)
+    for name, value in values.items():
+        arr[0][name] = value
+    return arr.view(np.recarray)[0]
+
+
+def replace_record(record, **changes):
+    """A copy of record with some fields changed."""
+    values = {name: record[name] for name in record.dtype.names}
+    values.update(changes)
+    return make_record(record.dtype, **values)

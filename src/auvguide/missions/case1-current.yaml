@@ -1,0 +1,48 @@
+name: case1-current
+description: >-
+  Chen & Lu, Case 1 (Table 2): six waypoints at 30 m depth, start at the origin.
+  Smooth reference under a Gauss-Markov current (mean 0.4 m/s, direction drifting
+  about 45 deg), unknown to the law; PD plus integral action (PID).
+vehicle: paper
+# The paper's frame: x, y as printed, z = -depth (z_NED = -z).
+frame: paper
+initial_state:
+  position_m: [0.0, 0.0, 0.0]
+  attitude_deg: [0.0, 0.0, 0.0]
+waypoints_m:
+  - [0, 0, 0]
+  - [20, 20, -30]
+  - [120, 280, -30]
+  - [280, 280, -30]
+  - [280, 20, -30]
+  - [20, 20, -30]
+acceptance_radius_m: 0.1
+reference:
+  mode: smooth
+  los_hold_radius_m: 1.0
+  max_pitch_deg: 80.0
+  cruise_speed_m_s: 1.5
+  max_acceleration_m_s2: 0.1
+  attitude_bandwidth_rad_s: 0.5
+  attitude_damping_ratio: 1.0
+gains:
+  # PID, positions: triple closed-loop pole at -0.5 rad/s, i.e. s^3 + 1.5 s^2 + 0.75 s + 0.125:
+  # K_d = 3 w = 1.5 (omega_n = sqrt(3) w = 0.866, zeta = sqrt(3)/2), K_p = 3 w^2 = 0.75,
+  # K_i = w^3 = 0.125 1/s^3. Attitude: PD at 1.0 rad/s, critically damped, with a small K_i.
+  # The integral of each error is bounded at 10 m s (rad s) and reset at each waypoint.
+  # Pure PD at the smooth mode's 0.5 rad/s misses waypoint 2 of Case 1 under this current
+  # (it settles 0.17 m off): the steady current force needs integral action (or much higher gains).
+  natural_frequency_rad_s: [0.8660254038, 0.8660254038, 0.8660254038, 1.0, 1.0, 1.0]
+  damping_ratio: [0.8660254038, 0.8660254038, 0.8660254038, 1.0, 1.0, 1.0]
+  integral_gain: [0.125, 0.125, 0.125, 0.1, 0.1, 0.1]
+  integral_limit: [10.0, 10.0, 10.0, 10.0, 10.0, 10.0]
+current:
+  # Fossen 2021 §8.3 first-order Gauss-Markov processes about their means, seeded.
+  model: gauss_markov
+  seed: 2026
+  speed_m_s: {mean: 0.4, mu_per_s: 0.01, noise_intensity: 2.0e-4, min: 0.3, max: 0.5}
+  direction_deg: {mean: 45.0, mu_per_s: 0.005, noise_intensity: 2.0, min: -45.0, max: 135.0}
+  vertical_angle_deg: {mean: 0.0, mu_per_s: 0.05, noise_intensity: 0.05, min: -5.0, max: 5.0}
+simulation:
+  dt_s: 0.01
+  time_limit_s: 1500.0
