@@ -43,7 +43,8 @@ class Result:
     closest: np.ndarray              # (n_wp,) m, closest approach while active
     saturated_fraction: np.ndarray   # (6,) fraction of steps each axis was at its limit
     control_effort: float            # integral of ||tau|| dt, N s
-    max_error_at_hits: float         # m
+    max_error_at_hits: float         # m, at the moment each waypoint was released
+    max_tracking_error: float        # m, max ||p - p_d|| over the run (paper mode: p_d = waypoint)
     steps: int
     dt: float
     t: np.ndarray = field(repr=False)
@@ -99,6 +100,7 @@ class Result:
             ],
             "all_hit": self.all_hit,
             "max_position_error_m_at_hits": self.max_error_at_hits,
+            "max_tracking_error_m": self.max_tracking_error,
             "control_effort_N_s": self.control_effort,
             "saturated_fraction": dict(zip(TAU_COLUMNS, map(float, self.saturated_fraction))),
         }

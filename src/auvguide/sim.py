@@ -18,7 +18,7 @@ def allocate(mission, record=True):
     loop = mission.loop
     n_rec = loop.n_steps_max // loop.record_every + 1 if record else 0
     n_wp = len(mission.waypoints)
-    out = Outcome(np.empty(n_wp), np.empty(n_wp), np.zeros(6, np.int64), np.zeros(2),
+    out = Outcome(np.empty(n_wp), np.empty(n_wp), np.zeros(6, np.int64), np.zeros(3),
                   np.zeros(1, np.int64))
     return empty_record(n_rec), out
 
@@ -71,7 +71,7 @@ def make_result(mission, status, steps, n, rec, out, wall_time=0.0):
         mission=mission.name, vehicle=mission.vehicle.name, status=status, message=MESSAGES[status],
         waypoints=mission.waypoints.copy(), hit_time=out.hit_time.copy(), closest=out.closest.copy(),
         saturated_fraction=out.saturated_steps / max(steps, 1), control_effort=float(out.totals[0]),
-        max_error_at_hits=float(out.totals[1]), steps=steps, dt=mission.loop.dt,
+        max_error_at_hits=float(out.totals[1]), max_tracking_error=float(out.totals[2]), steps=steps, dt=mission.loop.dt,
         t=rec.t[:n], x=rec.x[:n], eta_d=rec.eta_d[:n], e=rec.e[:n], tau=rec.tau[:n],
         tau_eta=rec.tau_eta[:n], v_c=rec.v_c[:n], active=rec.active[:n],
         settings=mission.settings(), current_model=mission.spec.current.model, wall_time_s=wall_time,

@@ -39,8 +39,8 @@ tau_eta (n, 6), v_c (n, 3), active waypoint index (n, int64)."""
 
 Outcome = namedtuple("Outcome", ["hit_time", "closest", "saturated_steps", "totals", "progress"])
 Outcome.__doc__ = """Filled by the run: hit_time, closest (n_waypoints), saturated_steps (6, int64),
-totals (2): [control effort integral of ||tau|| dt (N s), max ||e_p|| when a waypoint is
-released (m)], progress (1, int64): steps done so far, updated as the run goes."""
+totals (3): [control effort integral of ||tau|| dt (N s), max ||e_p|| when a waypoint is
+released (m), max ||p - p_d|| at the control samples (m)], progress (1, int64): steps done so far, updated as the run goes."""
 
 
 @kernel()
@@ -173,6 +173,7 @@ def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0
             update_reference(guide, ref, x[:3], target, t, dt_c, eta_d, eta_d_dot, eta_d_ddot)
             _law(ctrl, gains, loop, x, eta_d, eta_d_dot, eta_d_ddot, integral, v_c, wsc, sat, tau)
             tracking_error_into(x[:6], eta_d, e)
+            out.totals[2] = max(out.totals[2], np.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]))
             for i in range(6):
                 integral[i] = min(max(integral[i] + e[i] * dt_c, -gains.integral_limit[i]),
                                   gains.integral_limit[i])

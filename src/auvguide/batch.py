@@ -1,0 +1,65 @@
+"""Many mission variants across all cores, keeping summaries, not time series.
+
+A variant is a mission with some of its file's fields overridden, named by
+dotted paths into the mission file: ``{"current.seed": 7, "controller.mass_scale":
+1.2, "initial_state.position_m": [1, 0, 0]}``. Each variant is validated like a
+mission file. The kernel releases the GIL, so a thread pool runs one variant per
+core with no copies and no pickling; results equal single runs exactly.
+"""
+
+import copy
+import os
+from concurrent.futures import ThreadPoolExecutor, as_completed
+
+from .datafile import validate
+from .errors import InputError
+from .missions import build_mission, load_mission
+from .missions.schema import MissionFile
+from .sim import allocate, make_result, run_kernel
+
+
+def set_path(data, path, value):
+    """data[a][b][c] = value for path 'a.b.c', creating mappings on the way."""
+    keys = path.split(".")
+    node = data
+    for key in keys[:-1]:
+        node = node.setdefault(key, {})
+        if not isinstance(node, dict):
+            raise InputError("variant", path, f"'{key}' is not a section of the mission file")
+    node[keys[-1]] = value
+
+
+def variant(mission, overrides, name=None):
+    """The mission with the given dotted-path overrides, validated as a mission file."""
+    mission = load_mission(mission) if not hasattr(mission, "spec") else mission
+    data = copy.deepcopy(mission.spec.model_dump(mode="python"))
+    for path, value in overrides.items():
+        set_path(data, path, value)
+    if name is not None:
+        data["name"] = name
+    source = f"{mission.path} (variant {overrides})"
+    return build_mission(validate(MissionFile, data, source), mission.path)
+
+
+def run_one(mission):
+    """Run a mission without recording its time series; a Result with empty series."""
+    rec, out = allocate(mission, record=False)
+    status, steps, n = run_kernel(mission, rec, out, record=False)
+    return make_result(mission, status, steps, n, rec, out)
+
+
+def run_batch(missions, workers=None, progress=None):
+    """Run every mission (in order of the returned list) on `workers` threads (default: all cores).
+
+    progress(done, total) is called after each run."""
+    missions = list(missions)
+    workers = workers or os.cpu_count() or 1
+    results = [None] * len(missions)
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        futures = {pool.submit(run_one, m): i for i, m in enumerate(missions)}
+        for done, future in enumerate(as_completed(futures), start=1):
+            results[futures[future]] = future.result()
+            if progress is not None:
+                progress(done, len(missions))
+    return results
+
