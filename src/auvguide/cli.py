@@ -118,7 +118,8 @@ def run(
               f"{result.steps} steps in {result.wall_time_s:.2f} s")
     if not result.ok:
         missed = ", ".join(map(str, result.missed())) or "none"
-        err.print(f"[bold red]{result.message}[/] at t = {result.final_time:.2f} s; missed waypoints: {missed}")
+        err.print(f"[bold red]{result.message}[/] at t = {result.final_time:.2f} s; missed waypoints: {missed}",
+                  highlight=False, soft_wrap=True)
         raise typer.Exit(1)
 
 
