@@ -197,24 +197,26 @@ def test_error_dynamics_with_sampled_control():
 
 # ----------------------------------------------------------------------------- model mismatch
 #
-# A controller mass 20 % off (mass_scale 1.2 / 0.8) also scales the weight the law cancels
-# (Vehicle.scaled: "mass (and weight ...)"): the law then fights a phantom 0.2 W = 369 N,
-# constant in {n} (the controller compensates it at the CG, so it is a pure heave force).
-# With the missions' PD gains this leaves a steady depth offset of
-# 0.2 W / (m_ctrl K_p,z) = 73 m (paper, omega_z = 0.15) or 6.5 m (smooth, omega_z = 0.5),
-# and no waypoint after the first is reached. Integral action removes the constant offset;
-# the gains below do it (measured with 0.1 m acceptance, the missions' own radius):
+# A controller mass 20 % off (mass_scale 1.2 / 0.8: m in M_RB and C_RB) is absorbed by the
+# missions' own gains: the closed loop becomes e'' = (m_hat/m) a + (small Coriolis/damping
+# residues), still stable and still converging to each waypoint.
+#
+# A weight error is another matter (weight_scale 1.2 / 0.8): the law then cancels a phantom
+# 0.2 W = 369 N, constant in {n} (a pure heave force), which leaves a steady depth offset of
+# 0.2 W / (m K_p,z) = 87 m (paper, omega_z = 0.15) or 7.8 m (smooth, omega_z = 0.5), and no
+# waypoint after the first is reached. Integral action removes the constant offset; the
+# gains below do it (measured with 0.1 m acceptance, the missions' own radius):
 #
 #  paper mode: x, y unchanged PD (omega 0.15, zeta 1); z PID with all three closed-loop
 #   poles at -0.3 rad/s: (s + 0.3)^3 -> K_p = 0.27, K_d = 0.9, K_i = 0.027
 #   (omega = 0.3 sqrt(3), zeta = sqrt(3)/2), integral limit 300 m s (the phantom weight
-#   needs 0.2 W / (m_ctrl K_i) = 61 m s at 1.2, 91 m s at 0.8); attitude PD unchanged.
+#   needs 0.2 W / (m K_i) = 73 m s); attitude PD unchanged.
 #   Integral action on x, y is avoided on purpose: with a step reference 100-300 m away it
 #   winds up and throws the vehicle around (tens of kN, 50 deg roll).
 #  smooth mode: x, y, z PID with poles at -0.5 rad/s: (s + 0.5)^3 -> K_p = 0.75,
-#   K_d = 1.5, K_i = 0.125, integral limit 50 m s (needs 13 / 20 m s); attitude PD unchanged.
+#   K_d = 1.5, K_i = 0.125, integral limit 50 m s (needs 16 m s); attitude PD unchanged.
 SQRT3 = np.sqrt(3.0)
-MISMATCH_GAINS = {
+WEIGHT_MISMATCH_GAINS = {
     "case1": {
         "natural_frequency_rad_s": [0.15, 0.15, 0.3 * SQRT3, 1.0, 1.0, 1.0],
         "damping_ratio": [1.0, 1.0, SQRT3 / 2, 1.0, 1.0, 1.0],
@@ -230,23 +232,17 @@ MISMATCH_GAINS = {
 }
 
 
-def mismatched_mission(name, mass_scale, gains=None, time_limit_s=None):
+def mismatched_mission(name, scales, gains=None, time_limit_s=None):
     spec = load_mission(name).spec.model_dump()
-    spec["controller"]["mass_scale"] = mass_scale
+    spec["controller"].update(scales)
     if gains is not None:
         spec["gains"] = gains
     if time_limit_s is not None:
         spec["simulation"]["time_limit_s"] = time_limit_s
-    return build_mission(MissionFile.model_validate(spec), f"{name} (mass_scale {mass_scale})")
+    return build_mission(MissionFile.model_validate(spec), f"{name} ({scales})")
 
 
-@pytest.mark.parametrize("mass_scale", [1.2, 0.8])
-@pytest.mark.parametrize("name", ["case1", "case1-smooth"])
-def test_mass_mismatch_still_hits_every_waypoint(name, mass_scale):
-    mission = mismatched_mission(name, mass_scale, MISMATCH_GAINS[name])
-    assert mission.spec.acceptance_radius_m == 0.1
-    assert mission.controller_vehicle.mass == pytest.approx(mass_scale * mission.vehicle.mass)
-    result = simulate(mission)
+def assert_hits_every_waypoint_in_order(result):
     assert result.status == FINISHED, result.message
     assert result.all_hit, f"missed waypoints {result.missed()}"
     assert np.all(np.diff(result.hit_time) > 0), f"hit out of order: {result.hit_time}"
@@ -255,11 +251,29 @@ def test_mass_mismatch_still_hits_every_waypoint(name, mass_scale):
         assert np.linalg.norm(result.x[k, :3] - result.waypoints[i]) < 0.1
 
 
+@pytest.mark.parametrize("mass_scale", [1.2, 0.8])
 @pytest.mark.parametrize("name", ["case1", "case1-smooth"])
-def test_mass_mismatch_defeats_the_plain_pd_gains(name):
-    """Why the gains above exist: with the missions' own PD gains the 20 % heavier model
+def test_mass_mismatch_still_hits_every_waypoint(name, mass_scale):
+    mission = mismatched_mission(name, {"mass_scale": mass_scale})
+    assert mission.spec.acceptance_radius_m == 0.1
+    assert mission.controller_vehicle.mass == pytest.approx(mass_scale * mission.vehicle.mass)
+    assert mission.controller_vehicle.weight == mission.vehicle.weight
+    assert_hits_every_waypoint_in_order(simulate(mission))
+
+
+@pytest.mark.parametrize("weight_scale", [1.2, 0.8])
+@pytest.mark.parametrize("name", ["case1", "case1-smooth"])
+def test_weight_mismatch_hits_every_waypoint_with_integral_action(name, weight_scale):
+    mission = mismatched_mission(name, {"weight_scale": weight_scale}, WEIGHT_MISMATCH_GAINS[name])
+    assert mission.controller_vehicle.weight == pytest.approx(weight_scale * mission.vehicle.weight)
+    assert_hits_every_waypoint_in_order(simulate(mission))
+
+
+@pytest.mark.parametrize("name", ["case1", "case1-smooth"])
+def test_weight_mismatch_defeats_the_plain_pd_gains(name):
+    """Why the gains above exist: with the missions' own PD gains a 20 % weight error
     leaves a depth offset and the second waypoint is never hit."""
-    mission = mismatched_mission(name, 1.2, time_limit_s=200.0)
+    mission = mismatched_mission(name, {"weight_scale": 1.2}, time_limit_s=200.0)
     result = simulate(mission)
     assert not result.hit[1]
     assert result.closest[1] > 1.0

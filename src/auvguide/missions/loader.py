@@ -80,7 +80,8 @@ def build_mission(spec, path):
     vehicle = _vehicle(spec.vehicle, path, "vehicle")
     c = spec.controller
     controller = _vehicle(c.vehicle, path, "controller.vehicle") if c.vehicle else vehicle
-    controller = controller.scaled(c.mass_scale, c.inertia_scale, c.damping_scale, c.added_mass_scale)
+    controller = controller.scaled(c.mass_scale, c.inertia_scale, c.damping_scale, c.added_mass_scale,
+                                   c.weight_scale, c.buoyancy_scale)
     r = spec.reference
     fixed = np.concatenate([waypoints[-1], np.deg2rad(r.fixed_attitude_deg)])
     guide = make_record(

@@ -15,13 +15,18 @@ class Strict(BaseModel):
 
 
 class ControllerModel(Strict):
-    """The controller's own model of the vehicle (default: the plant's, exactly)."""
+    """The controller's own model of the vehicle (default: the plant's, exactly).
+
+    mass_scale scales m in M_RB (and C_RB); weight_scale and buoyancy_scale scale the
+    W and B the law cancels; inertia, damping and added mass scale those matrices."""
 
     vehicle: Optional[str] = None
     mass_scale: PositiveFloat = 1.0
     inertia_scale: PositiveFloat = 1.0
     damping_scale: PositiveFloat = 1.0
     added_mass_scale: PositiveFloat = 1.0
+    weight_scale: PositiveFloat = 1.0
+    buoyancy_scale: PositiveFloat = 1.0
     feedforward_current: bool = False
 
 

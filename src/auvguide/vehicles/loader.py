@@ -192,16 +192,22 @@ class Vehicle:
         return make_model(self.rigid_body_mass, self.added_mass, self.linear_damping,
                           self.quadratic_damping, self.weight, self.buoyancy, self.r_g, self.r_b)
 
-    def scaled(self, mass=1.0, inertia=1.0, damping=1.0, added_mass=1.0):
-        """A copy with mass (and weight, so buoyancy balance shifts as in reality), inertia,
-        damping and added mass scaled: a controller's mismatched model of this vehicle."""
-        for name, s in (("mass", mass), ("inertia", inertia), ("damping", damping), ("added_mass", added_mass)):
+    def scaled(self, mass=1.0, inertia=1.0, damping=1.0, added_mass=1.0, weight=1.0, buoyancy=1.0):
+        """A copy with parameters scaled: a controller's mismatched model of this vehicle.
+
+        mass scales m in M_RB (and so C_RB) only; the weight W and buoyancy B the law
+        cancels are scaled separately (weight, buoyancy), since an error in the
+        inertia and an error in the trim are different studies."""
+        factors = dict(mass=mass, inertia=inertia, damping=damping, added_mass=added_mass,
+                       weight=weight, buoyancy=buoyancy)
+        for name, s in factors.items():
             if not np.isfinite(s) or s <= 0:
                 raise InputError(self.path, f"scale.{name}", f"must be a positive number, got {s}")
         return replace(
-            self, name=f"{self.name} (scaled)", mass=self.mass * mass, weight=self.weight * mass,
-            inertia=self.inertia * inertia, added_mass=self.added_mass * added_mass,
-            linear_damping=self.linear_damping * damping, quadratic_damping=self.quadratic_damping * damping,
+            self, name=f"{self.name} (scaled)", mass=self.mass * mass, weight=self.weight * weight,
+            buoyancy=self.buoyancy * buoyancy, inertia=self.inertia * inertia,
+            added_mass=self.added_mass * added_mass, linear_damping=self.linear_damping * damping,
+            quadratic_damping=self.quadratic_damping * damping,
         )
 
 

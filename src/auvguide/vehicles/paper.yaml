@@ -46,14 +46,17 @@ parameters:
     source: ASSUMPTION, as linear_damping
     assumption: true
   force_limits:
-    value: [600.0, 600.0, 600.0]
+    value: [300.0, 300.0, 300.0]
     unit: N
     source: >-
-      ASSUMPTION: the paper gives no actuator limits; set above the peak force of
-      Case 1 in smooth mode (about 40 % margin), so saturation studies have a baseline
+      ASSUMPTION: the paper gives no actuator limits. Set at about 3.6 times the peak
+      force of case1-smooth (83 N), so the smooth reference never saturates while the
+      paper mode's step reference (peaks of kN) does
     assumption: true
   moment_limits:
-    value: [200.0, 200.0, 200.0]
+    value: [150.0, 150.0, 150.0]
     unit: N*m
-    source: ASSUMPTION, as force_limits
+    source: >-
+      ASSUMPTION: as force_limits; about 1.6 times the peak moment of case1-smooth
+      (94 N*m, most of it the 92 N*m that holds the off-centre CG level)
     assumption: true
