@@ -6,7 +6,7 @@ early, 2 bad input (one line naming the file, the field and the problem).
 
 import sys
 from pathlib import Path
-from typing import Optional
+from typing import Optional, Tuple
 
 import numpy as np
 import typer
@@ -87,19 +87,31 @@ def run_table(result):
 
 @app.command()
 def run(
-    mission: str = typer.Argument(..., help="A built-in mission (see `auvguide missions`) or a mission file."),
+    mission: Optional[str] = typer.Argument(None, help="A built-in mission (see `auvguide missions`) or a mission file."),
     out_dir: Optional[Path] = typer.Option(None, "--out", help="Run folder (default: results/<mission>)."),
     figures: bool = typer.Option(True, help="Write the figures."),
+    from_campaign: Optional[Tuple[Path, int]] = typer.Option(
+        None, "--from-campaign", metavar="DB RUN_ID",
+        help="Re-run one run of a campaign database alone, with its time series (default folder: DB's folder/run-ID)."),
 ):
     """Run a mission; write the time series, summary.json and figures into the run folder."""
     from .missions import load_mission
     from .sim import simulate
 
+    campaign_row = None
     try:
-        m = load_mission(mission)
+        if (mission is None) == (from_campaign is None):
+            raise InputError("run", "", "give a mission, or --from-campaign DB RUN_ID (not both)")
+        if from_campaign is not None:
+            from .campaign.command import mission_from_campaign
+
+            m, campaign_row, default_folder = mission_from_campaign(*from_campaign)
+        else:
+            m = load_mission(mission)
+            default_folder = Path("results") / m.name
     except InputError as e:
         fail_input(e)
-    folder = out_dir if out_dir is not None else Path("results") / m.name
+    folder = out_dir if out_dir is not None else default_folder
     with _progress_bar() as bar:
         task = bar.add_task(m.name, total=m.loop.n_steps_max, sim_time=0.0, hits=0)
 
@@ -116,11 +128,40 @@ def run(
     out.print(run_table(result))
     out.print(f"results: {folder}/ (timeseries.csv, summary.json, {len(written)} figures); "
               f"{result.steps} steps in {result.wall_time_s:.2f} s")
+    if campaign_row is not None:
+        from .campaign.command import differences
+
+        diff = differences(result, campaign_row)
+        (err if diff else out).print(f"campaign run {campaign_row['run_id']}: " + (
+            f"[bold red]differs from the stored row in {', '.join(diff)}[/]" if diff else "reproduces the stored row exactly"),
+            highlight=False, soft_wrap=True)
     if not result.ok:
         missed = ", ".join(map(str, result.missed())) or "none"
         err.print(f"[bold red]{result.message}[/] at t = {result.final_time:.2f} s; missed waypoints: {missed}",
                   highlight=False, soft_wrap=True)
         raise typer.Exit(1)
+
+
+@app.command()
+def campaign(
+    spec: str = typer.Argument(..., help="A built-in campaign (case1-robustness) or a campaign file."),
+    out_dir: Optional[Path] = typer.Option(None, "--out", help="Output folder (default: results/<campaign>)."),
+    runs: Optional[int] = typer.Option(None, "--runs", min=1, help="Number of runs (default: the file's)."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="ADDRESS",
+                                            help="An existing Dask scheduler, tcp://HOST:PORT (default: a local cluster)."),
+    workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Local cluster worker processes (default: all cores)."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the campaign in --out: compute only the missing runs."),
+    figures: bool = typer.Option(True, help="Write the report figures."),
+):
+    """Monte Carlo campaign on Dask: runs in SQLite (resumable), report and figures."""
+    from .campaign.command import campaign_main
+
+    try:
+        code = campaign_main(spec, out_dir, runs, scheduler, workers, resume, figures, out=out, err=err)
+    except InputError as e:
+        fail_input(e)
+    if code:
+        raise typer.Exit(code)
 
 
 def main():

@@ -1,0 +1,203 @@
+"""The command-line side of campaigns: ``auvguide campaign`` and ``auvguide run --from-campaign``.
+
+Kept here so that ``cli.py`` only declares the options."""
+
+import json
+import signal
+import threading
+import time
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+from rich.table import Table
+
+from ..batch import variant
+from ..datafile import validate
+from ..errors import InputError
+from ..missions import build_mission
+from ..missions.schema import MissionFile
+from .report import METRICS, write_report
+from .spec import load_campaign
+from .store import check_target, db_path, load_row
+
+INTERRUPTED = 130
+
+
+@contextmanager
+def _sigterm_as_interrupt():
+    """SIGTERM (e.g. a batch system's kill) stops the campaign like Ctrl-C: committed chunks stay."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum, frame):
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def campaign_main(spec, out_dir=None, runs=None, scheduler=None, workers=None, resume=False, figures=True,
+                  out=None, err=None):
+    """Run a campaign from the command line; returns the exit code (InputError is the caller's)."""
+    from .runner import run_campaign
+
+    campaign = load_campaign(spec, runs=runs)
+    if scheduler and workers:
+        raise InputError("--workers", "", "sets the size of the embedded local cluster; "
+                                          "with --scheduler the cluster's own workers are used")
+    folder = Path(out_dir) if out_dir is not None else Path("results") / campaign.name
+    check_target(campaign, folder, resume)  # before anything is created or started
+    params = ", ".join(campaign.spec.parameters) or "none"
+    out.print(f"campaign [bold]{campaign.name}[/]: {campaign.runs} runs of {campaign.base.name}, "
+              f"seed {campaign.spec.seed}; drawn: {params}", highlight=False, soft_wrap=True)
+
+    bar = Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                   TextColumn("runs  {task.fields[rate]}"), TimeElapsedColumn(), TimeRemainingColumn(),
+                   console=err, transient=True)
+    state = {"task": None, "first": None, "t0": None}
+
+    def on_start(description, n_workers):
+        err.print(f"{description}: {n_workers} worker{'s' if n_workers != 1 else ''} "
+                  f"(1 thread each)", highlight=False)
+        state["t0"] = time.perf_counter()
+
+    def progress(stored, total):
+        if state["task"] is None:
+            state["task"] = bar.add_task(campaign.name, total=total, completed=stored, rate="")
+            state["first"] = stored
+            return
+        rate = ""
+        if state["t0"] is not None and stored > state["first"]:
+            rate = f"{(stored - state['first']) / max(time.perf_counter() - state['t0'], 1e-9):.1f}/s"
+        bar.update(state["task"], completed=stored, rate=rate)
+
+    outcome, interrupted = None, False
+    try:
+        with _sigterm_as_interrupt(), bar:
+            outcome = run_campaign(campaign, folder, resume=resume, scheduler=scheduler, workers=workers,
+                                   progress=progress, on_start=on_start)
+    except KeyboardInterrupt:  # while the cluster was starting or stopping
+        interrupted = True
+    interrupted = interrupted or (outcome is not None and outcome.interrupted)
+    db = db_path(folder)
+    report, written = write_report(db, figures=figures)
+    out.print(report_table(report))
+    out.print(worst_table(report))
+    if outcome is not None and outcome.computed:
+        out.print(f"{outcome.computed} runs computed in {outcome.elapsed_s:.1f} s on {outcome.cluster} "
+                  f"({outcome.computed / max(outcome.elapsed_s, 1e-9):.1f} runs/s, cluster start included)",
+                  highlight=False)
+    out.print(f"results: {db} ({report['stored']}/{report['runs']} runs), "
+              f"{', '.join(p.name for p in written)} in {folder}/", highlight=False, soft_wrap=True)
+    out.print(f"re-run one with its time series: auvguide run --from-campaign {db} RUN_ID", highlight=False,
+              soft_wrap=True)
+    again = f"auvguide campaign {spec} --out {folder} --resume" + (f" --runs {runs}" if runs else "")
+    if interrupted:
+        err.print(f"[bold red]interrupted[/]: {report['stored']}/{report['runs']} runs stored; "
+                  f"continue with: {again}", highlight=False, soft_wrap=True)
+        return INTERRUPTED
+    if outcome is not None and outcome.failures:
+        for first, last, text in outcome.failures[:5]:
+            err.print(f"[bold red]chunk of runs {first}..{last} failed[/]: {text}", highlight=False, soft_wrap=True)
+        err.print(f"{len(outcome.failures)} chunks failed; {report['missing']} runs missing; "
+                  f"retry them with: {again}", highlight=False, soft_wrap=True)
+        return 1
+    return 0
+
+
+def _fmt(v, digits=4):
+    return "-" if v is None else f"{v:.{digits}g}"
+
+
+SHORT_LABELS = {"max_error_at_hits_m": "max error at hits", "max_tracking_error_m": "max tracking error",
+                "completion_time_s": "completion time", "control_effort_N_s": "control effort"}
+
+
+def report_table(report):
+    rate = report["success_rate"]
+    lo, hi = report["success_rate_95ci"] or (None, None)
+    title = (f"{report['campaign']}: {report['stored']}/{report['runs']} runs, success "
+             + (f"{100 * rate:.1f} % (95 % CI {100 * lo:.1f}-{100 * hi:.1f} %)" if rate is not None else "-"))
+    table = Table(title=title)
+    table.add_column("metric", no_wrap=True)
+    table.add_column("unit", no_wrap=True)
+    table.add_column("runs", no_wrap=True)
+    for name in ("p5", "p50", "p95", "max"):
+        table.add_column(name, justify="right", no_wrap=True)
+    for col, label, unit, pop in METRICS:
+        m = report["metrics"][col]
+        table.add_row(SHORT_LABELS.get(col, label), unit, f"{m['count']} {pop[:4]}.",
+                      *(_fmt(m.get(k)) for k in ("p5", "p50", "p95", "max")))
+    return table
+
+
+def worst_table(report):
+    table = Table(title=f"worst {len(report['worst_runs'])} runs: {report['worst_runs_order']}")
+    table.add_column("run", justify="right", no_wrap=True)
+    table.add_column("status", overflow="fold")
+    table.add_column("hit", justify="right", no_wrap=True)
+    table.add_column("max err (m)", justify="right", no_wrap=True)
+    table.add_column("time (s)", justify="right", no_wrap=True)
+    table.add_column("drawn parameters", overflow="fold")
+    for w in report["worst_runs"]:
+        drawn = "\n".join(f"{_short_key(k)}={_short(v)}" for k, v in w["samples"].items())
+        status = "[green]ok[/]" if w["success"] else f"[red]{w['status']}[/]"
+        table.add_row(str(w["run_id"]), status, str(w["waypoints_hit"] if w["waypoints_hit"] is not None else "-"),
+                      _fmt(w["max_tracking_error_m"]), _fmt(w["completion_time_s"], 6), drawn)
+    return table
+
+
+def _short_key(key):
+    parts = key.split(".")
+    return ".".join(parts[-2:]) if parts[-1] in ("mean", "0", "1", "2", "3", "4", "5") or len(parts) > 2 else parts[-1]
+
+
+def _short(v):
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    if isinstance(v, list):
+        return "[" + ", ".join(_short(x) for x in v) + "]"
+    return str(v)
+
+
+# ------------------------------------------------------------------------------ run --from-campaign
+
+def mission_from_campaign(db, run_id):
+    """(Mission, row, default run folder) of one stored run: the base mission and the run's overrides."""
+    row, meta = load_row(db, run_id)
+    payload = json.loads(meta["payload"])
+    base = build_mission(validate(MissionFile, payload["base"], payload["base_path"]), payload["base_path"])
+    mission = variant(base, json.loads(row["overrides"]), name=f"{meta['name']}-run{int(run_id)}")
+    db = Path(db)
+    folder = (db if db.is_dir() else db.parent) / f"run-{int(run_id)}"
+    return mission, row, folder
+
+
+def differences(result, row):
+    """Fields in which a full re-run differs from the stored row (empty: it reproduces exactly)."""
+    from .runner import _finite
+
+    mine = {
+        "success": int(result.ok), "status": result.message, "steps": int(result.steps),
+        "max_error_at_hits_m": _finite(result.max_error_at_hits),
+        "max_tracking_error_m": _finite(result.max_tracking_error),
+        "control_effort_N_s": _finite(result.control_effort),
+        "hit_times_s": [_finite(t) for t in result.hit_time],
+        "closest_m": [_finite(c) for c in result.closest],
+    }
+    stored = {k: (json.loads(row[k]) if k in ("hit_times_s", "closest_m") else row[k]) for k in mine}
+    return [k for k in mine if not _same(mine[k], stored[k])]
+
+
+def _same(a, b):
+    if isinstance(a, list):
+        return isinstance(b, list) and len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    if isinstance(a, float) and isinstance(b, float):
+        return a == b or (np.isnan(a) and np.isnan(b))
+    return a == b

@@ -1,0 +1,258 @@
+"""Running a campaign on Dask: chunks of runs as tasks, each finished chunk committed at once.
+
+Default: an embedded ``distributed.LocalCluster`` with one single-threaded worker
+process per core. With ``scheduler="tcp://HOST:PORT"``: an existing cluster (its
+workers need the same auvguide installed). A task is a chunk of run ids; the worker
+rebuilds the campaign from plain data (cached per process), draws each run's
+parameters (:mod:`.sampling`, a pure function of the seed and the run id), runs it
+with :func:`auvguide.batch.run_one` and returns plain rows. The main process writes
+each chunk to SQLite in one transaction as it finishes (``as_completed``), so an
+interruption loses at most the chunks in flight; ``resume`` computes only the run
+ids that are missing. Chunking and the number of workers change nothing in the rows.
+"""
+
+import json
+import logging
+import math
+import os
+import socket
+import time
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..batch import run_one, variant
+from ..errors import InputError
+from .sampling import draw
+from .spec import campaign_from_payload
+from .store import Store
+
+MAX_CHUNK = 50
+
+
+# ------------------------------------------------------------------------------ worker side
+
+_CACHE = {}
+
+
+def _cached_campaign(payload):
+    campaign = _CACHE.get(payload["digest"])
+    if campaign is None:
+        _CACHE.clear()
+        campaign = _CACHE[payload["digest"]] = campaign_from_payload(payload)
+    return campaign
+
+
+def _finite(x):
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+def _column(value):
+    """A drawn value as an SQLite column value: numbers and strings as is, vectors as JSON."""
+    if isinstance(value, bool):
+        return int(value)
+    if isinstance(value, (int, float, str)) or value is None:
+        return value
+    return json.dumps(value)
+
+
+def result_row(d, result, param_keys):
+    """The database row of run d (a sampling.Draw) from its Result."""
+    hit = result.hit_time
+    row = {
+        "run_id": d.run_id, "current_seed": d.current_seed, "grid_index": d.grid_index,
+        "overrides": json.dumps(d.overrides, sort_keys=True), "samples": json.dumps(d.samples, sort_keys=True),
+        "success": int(result.ok), "status": result.message,
+        "waypoints_hit": int(np.isfinite(hit).sum()),
+        "completion_time_s": float(result.final_time) if result.ok else None,
+        "final_time_s": float(result.final_time),
+        "max_error_at_hits_m": _finite(result.max_error_at_hits),
+        "max_tracking_error_m": _finite(result.max_tracking_error),
+        "control_effort_N_s": _finite(result.control_effort),
+        "steps": int(result.steps),
+        "hit_times_s": json.dumps([_finite(t) for t in hit]),
+        "closest_m": json.dumps([_finite(c) for c in result.closest]),
+        "error": None,
+    }
+    row.update({k: _column(d.samples[k]) for k in param_keys})
+    return row
+
+
+def invalid_row(d, error, param_keys):
+    """The row of a run whose drawn mission is not valid (e.g. a normal draw out of a field's range)."""
+    row = {"run_id": d.run_id, "current_seed": d.current_seed, "grid_index": d.grid_index,
+           "overrides": json.dumps(d.overrides, sort_keys=True), "samples": json.dumps(d.samples, sort_keys=True),
+           "success": 0, "status": "invalid variant", "error": f"{error.field}: {error.problem}"}
+    row.update({k: _column(d.samples[k]) for k in param_keys})
+    return row
+
+
+def run_row(campaign, run_id):
+    """Draw, build and run one run of the campaign; its database row."""
+    d = draw(campaign, run_id)
+    keys = list(campaign.spec.parameters)
+    try:
+        mission = variant(campaign.base, d.overrides)
+    except InputError as err:
+        return invalid_row(d, err, keys)
+    return result_row(d, run_one(mission), keys)
+
+
+def run_chunk(payload, run_ids):
+    """A Dask task: the rows of run_ids (plain dicts), the worker's name and the wall time."""
+    start = time.perf_counter()
+    campaign = _cached_campaign(payload)
+    rows = [run_row(campaign, int(i)) for i in run_ids]
+    return {"rows": rows, "worker": f"{socket.gethostname()}:{os.getpid()}",
+            "wall_time_s": time.perf_counter() - start}
+
+
+# ------------------------------------------------------------------------------ main process
+
+@dataclass
+class Outcome:
+    """What a call of run_campaign did."""
+
+    folder: str
+    db: str
+    total: int
+    stored_before: int
+    computed: int = 0
+    workers: int = 0
+    cluster: str = ""
+    elapsed_s: float = 0.0
+    interrupted: bool = False
+    failures: list = field(default_factory=list)   # (first run id, last run id, error text) per failed chunk
+
+    @property
+    def stored(self):
+        return self.stored_before + self.computed
+
+    @property
+    def complete(self):
+        return self.stored >= self.total
+
+
+@contextmanager
+def dask_client(scheduler=None, workers=None):
+    """A distributed.Client: on an embedded LocalCluster, or connected to scheduler."""
+    from distributed import Client, LocalCluster
+
+    if scheduler:
+        try:
+            client = Client(scheduler, timeout="15s")
+        except (OSError, TimeoutError, ValueError) as err:
+            raise InputError("--scheduler", scheduler, f"cannot connect to the Dask scheduler ({err})") from None
+        try:
+            yield client, f"Dask scheduler {scheduler}"
+        finally:
+            client.close()
+        return
+    n = workers or os.cpu_count() or 1
+    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+                           silence_logs=logging.ERROR)
+    client = Client(cluster)
+    try:
+        yield client, "local Dask cluster"
+    finally:
+        try:
+            client.close(timeout=10)
+        finally:
+            cluster.close(timeout=10)
+
+
+def _worker_count(client, wait_s=60.0):
+    """Number of workers; with an existing cluster, wait a while for at least one."""
+    deadline = time.monotonic() + wait_s
+    while True:
+        n = len(client.scheduler_info().get("workers", {}))
+        if n or time.monotonic() > deadline:
+            return n
+        time.sleep(0.5)
+
+
+def _check_workers(client):
+    """Every worker must have auvguide of this version (else results could differ)."""
+    from .. import __version__
+
+    def info():
+        import auvguide
+        return auvguide.__version__
+
+    try:
+        versions = client.run(info)
+    except Exception as err:  # noqa: BLE001  (a worker without auvguide raises ImportError remotely)
+        raise InputError("--scheduler", "", f"the Dask workers cannot import auvguide ({err})") from None
+    other = {v for v in versions.values() if v != __version__}
+    if other:
+        raise InputError("--scheduler", "", f"the Dask workers run auvguide {', '.join(sorted(other))}, "
+                                            f"this process {__version__}: install the same version everywhere")
+
+
+def chunk_size_for(campaign, missing, workers, chunk_size=None):
+    if chunk_size or campaign.spec.chunk_size:
+        return chunk_size or campaign.spec.chunk_size
+    return max(1, min(MAX_CHUNK, math.ceil(missing / (max(workers, 1) * 8))))
+
+
+def run_campaign(campaign, folder, resume=False, scheduler=None, workers=None, chunk_size=None,
+                 progress=None, on_start=None):
+    """Run (or continue, with resume) campaign into folder/campaign.sqlite.
+
+    progress(stored, total) is called after each committed chunk (and once at the start);
+    on_start(description, n_workers) once the cluster is up. Ctrl-C (KeyboardInterrupt)
+    stops it cleanly: committed chunks stay, the Outcome says interrupted."""
+    start = time.perf_counter()
+    store = Store.open(campaign, folder, resume=resume)
+    outcome = None
+    try:
+        done = store.done_ids()
+        total = campaign.runs
+        missing = [i for i in range(total) if i not in done]
+        outcome = Outcome(str(folder), str(store.path), total, total - len(missing))
+        if progress is not None:
+            progress(outcome.stored, total)
+        if not missing:
+            return outcome
+        with dask_client(scheduler, workers) as (client, description):
+            n_workers = _worker_count(client)
+            if scheduler:
+                _check_workers(client)
+            outcome.workers, outcome.cluster = n_workers, description
+            if on_start is not None:
+                on_start(description, n_workers)
+            size = chunk_size_for(campaign, len(missing), n_workers, chunk_size)
+            payload = campaign.payload()
+            chunks = [missing[k:k + size] for k in range(0, len(missing), size)]
+            futures = {client.submit(run_chunk, payload, ids, pure=False): ids for ids in chunks}
+            _consume(futures, store, outcome, progress)
+        return outcome
+    finally:
+        if outcome is not None:
+            outcome.elapsed_s = time.perf_counter() - start
+        store.close()
+
+
+def _consume(futures, store, outcome, progress):
+    from distributed import as_completed
+
+    pending = dict(futures)
+    try:
+        for future in as_completed(list(pending)):
+            ids = pending.pop(future)
+            try:
+                out = future.result()
+            except Exception as err:  # noqa: BLE001  (a bug or a worker killed repeatedly: report it, keep going)
+                outcome.failures.append((ids[0], ids[-1], f"{type(err).__name__}: {err}"))
+                continue
+            finally:
+                future.release()
+            outcome.computed += store.insert(out["rows"], out["worker"], out["wall_time_s"])
+            if progress is not None:
+                progress(outcome.stored, outcome.total)
+    except KeyboardInterrupt:
+        outcome.interrupted = True
+        for future in pending:
+            future.cancel()

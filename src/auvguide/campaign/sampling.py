@@ -1,0 +1,86 @@
+"""Run i's parameters: a pure function of (master seed, i), whatever the workers or chunks.
+
+Each drawn parameter has its own random stream, ``numpy.random.default_rng([seed, i, 1,
+crc32(path)])``, so adding or removing a parameter leaves the draws of the others
+unchanged (common random numbers across campaign edits). With ``current_seed: per_run``
+the run's current seed is the first 32-bit word of ``SeedSequence([seed, i, 0])``.
+Grid parameters are enumerated: their Cartesian product, in file order with the last
+varying fastest, is visited by run index (``grid point = i mod grid size``).
+"""
+
+import zlib
+from dataclasses import dataclass
+from itertools import product
+
+import numpy as np
+
+from ..errors import InputError
+from .spec import _component_overrides, get_path, split_component
+
+
+@dataclass(frozen=True)
+class Draw:
+    """One run's inputs: the mission overrides, the drawn values (per parameter) and the grid point."""
+
+    run_id: int
+    overrides: dict      # dotted path -> value, as given to auvguide.batch.variant
+    samples: dict        # parameter path -> the drawn value (the factor / offset with apply: scale/offset)
+    current_seed: int
+    grid_index: int | None
+
+
+def parameter_rng(seed, run_id, path):
+    return np.random.default_rng([seed, run_id, 1, zlib.crc32(path.encode())])
+
+
+def derived_current_seed(seed, run_id):
+    return int(np.random.SeedSequence([seed, run_id, 0]).generate_state(1, np.uint32)[0])
+
+
+def grid_points(spec):
+    """(paths, points): the grid parameters and their Cartesian product (list of tuples)."""
+    paths = [k for k, d in spec.parameters.items() if d.kind == "grid"]
+    points = list(product(*(spec.parameters[k].values for k in paths))) if paths else []
+    return paths, points
+
+
+def applied_value(dist, key, sample, base_data):
+    """The value set at key: the draw itself, or the base value scaled / offset by it."""
+    if dist.apply == "value":
+        return sample
+    head, index = split_component(key)
+    base = get_path(base_data, head)
+    if index is not None and isinstance(base, list):
+        base = base[index] if index < len(base) else None
+    if base is None or isinstance(base, (str, bool)) or (isinstance(base, list) and not base):
+        raise InputError("campaign", key, f"has no numeric value in the base mission to {dist.apply}")
+    base = np.asarray(base, dtype=float)
+    x = np.asarray(sample, dtype=float)
+    if x.ndim and base.ndim and x.shape != base.shape:
+        raise InputError("campaign", key, f"{dist.apply}: {x.size} values for a field of {base.size}")
+    if x.ndim and not base.ndim:
+        raise InputError("campaign", key, f"{dist.apply}: {x.size} values for a scalar field")
+    value = base * x if dist.apply == "scale" else base + x
+    return float(value) if value.ndim == 0 else [float(v) for v in value]
+
+
+def draw(campaign, run_id):
+    """Run run_id's overrides (pure: depends only on the campaign and run_id)."""
+    spec = campaign.spec
+    grid_paths, points = grid_points(spec)
+    grid_index = run_id % len(points) if points else None
+    samples, final = {}, {}
+    for key, dist in spec.parameters.items():
+        if dist.kind == "grid":
+            value = points[grid_index][grid_paths.index(key)]
+        else:
+            value = dist.sample(parameter_rng(spec.seed, run_id, key))
+        samples[key] = value
+        final[key] = applied_value(dist, key, value, campaign.base_data)
+    overrides = _component_overrides(final, campaign.base_data)
+    if spec.current_seed == "per_run":
+        seed = derived_current_seed(spec.seed, run_id)
+        overrides["current.seed"] = seed
+    else:
+        seed = int(overrides.get("current.seed", campaign.base_data["current"]["seed"]))
+    return Draw(run_id, overrides, samples, seed, grid_index)
