@@ -1,0 +1,511 @@
+"""Figures of a run (matplotlib, Agg, PNG): the paper's figure set and a plan view.
+
+``make_figures(result, folder)`` writes, into ``folder``:
+
+====================  ==========================================  ===================
+file                  content                                     paper (Case 1 / 2)
+====================  ==========================================  ===================
+trajectory_3d.png     3-D path, waypoints numbered (1-based)      Fig. 2 / Fig. 18
+plan_view.png         north vs east (extra, not in the paper)     --
+position_errors.png   e_x, e_y, e_z; log distance vs 0.1 m        Figs. 3-5 / 19-21
+attitude.png          phi, theta, psi (deg), eta_d dashed         Figs. 6-8 / 22-24
+forces.png            F_x, F_y, F_z (earth frame, N)              Figs. 9-11 / 25-27
+moments.png           tau_phi, tau_theta, tau_psi (N m)           Figs. 12-14 / 28-30
+current.png           v_c north/east/down (m/s); only with one    Figs. 15-17
+====================  ==========================================  ===================
+
+Figures are built on ``matplotlib.figure.Figure`` objects (no pyplot, so no global
+figure state) and each file is written atomically through
+:func:`auvguide.results.atomic_file`. Long series are decimated for drawing with a
+min/max envelope per time bucket (spikes such as the paper mode's force peaks at each
+waypoint switch survive); the data themselves are untouched.
+
+Frames: the time series are plotted as stored (NED, z down; e = eta - eta_d, the
+paper's eq. 10). ``paper_frame`` only concerns the vertical axis of the 3-D
+trajectory: with ``paper_frame=True`` it is the paper's z = -depth (so a dive goes
+down the plot), otherwise the NED depth on an inverted axis.
+
+The README's figure is regenerated with::
+
+    python -c "from auvguide.sim import simulate; from auvguide.plots import trajectory_figure; \
+trajectory_figure(simulate('case1'), 'docs/case1_trajectory.png')"
+"""
+
+import gc
+from math import ceil
+from pathlib import Path
+
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.ticker import NullLocator
+from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the "3d" projection)
+
+from .results import atomic_file
+
+DPI = 120
+MAX_POINTS = 2000          # drawn points per time series: min and max of ~1000 buckets,
+                           # more than one bucket per pixel column of a panel (~830 px)
+MAX_PATH_POINTS = 4000     # drawn points of a trajectory (evenly spaced samples)
+ACCEPTANCE_M = 0.1         # the paper's requirement; used when settings lack the radius
+MAX_WP_LABELS = 12         # number at most this many waypoints, else every k-th
+
+# Paper figure numbers per case, by file.
+_PAPER_FIGS = {
+    "case1": {"trajectory": "Fig. 2", "errors": "Figs. 3-5", "attitude": "Figs. 6-8",
+              "forces": "Figs. 9-11", "moments": "Figs. 12-14", "current": "Figs. 15-17"},
+    "case2": {"trajectory": "Fig. 18", "errors": "Figs. 19-21", "attitude": "Figs. 22-24",
+              "forces": "Figs. 25-27", "moments": "Figs. 28-30"},
+}
+
+_HIT_STYLE = dict(colors="0.72", linestyles="-", linewidths=0.6, zorder=0)
+_C = ("tab:blue", "tab:orange", "tab:green")
+
+
+# ---------------------------------------------------------------------------- helpers
+
+def _finite(y):
+    y = np.asarray(y, dtype=float)
+    return np.where(np.isfinite(y), y, np.nan)
+
+
+def envelope_indices(y, max_points=MAX_POINTS):
+    """Sorted sample indices that keep each time bucket's min and max (and both ends).
+
+    At most about ``max_points`` indices; all of them when the series is short.
+    Non-finite samples are never chosen as a bucket's extreme unless the whole
+    bucket is non-finite.
+    """
+    y = np.asarray(y, dtype=float)
+    n = len(y)
+    if n <= max_points:
+        return np.arange(n)
+    n_buckets = max(1, (max_points - 2) // 2)
+    size = ceil(n / n_buckets)
+    n_full = n // size
+    body = y[: n_full * size].reshape(n_full, size)
+    if np.isfinite(body).all():
+        lo, hi = body.argmin(axis=1), body.argmax(axis=1)
+    else:
+        bad = ~np.isfinite(body)
+        lo = np.where(bad, np.inf, body).argmin(axis=1)
+        hi = np.where(bad, -np.inf, body).argmax(axis=1)
+    base = np.arange(n_full) * size
+    parts = [lo + base, hi + base, [0, n - 1]]
+    tail = y[n_full * size:]
+    if len(tail) and np.isfinite(tail).any():  # the ragged last bucket
+        good = np.where(np.isfinite(tail), tail, np.nan)
+        parts.append([n_full * size + int(np.nanargmin(good)), n_full * size + int(np.nanargmax(good))])
+    return np.unique(np.concatenate(parts).astype(np.int64))
+
+
+def stride_indices(n, max_points=MAX_PATH_POINTS):
+    """Evenly spaced indices (always with the last one) for smooth curves such as paths."""
+    if n <= max_points:
+        return np.arange(n)
+    return np.unique(np.append(np.linspace(0, n - 1, max_points).astype(np.int64), n - 1))
+
+
+def _envelope(t, y):
+    """(t, y) decimated to y's min/max envelope; non-finite samples become NaN gaps."""
+    i = envelope_indices(y)
+    return t[i], _finite(y[i])
+
+
+def _scaled(*series):
+    """(factor, label prefix) that bring tiny (or huge) values to readable tick labels.
+
+    Millimetre errors would otherwise need tick labels like -0.00075, too wide for the
+    fixed margins; they are drawn as -7.5 with the unit "10^-4 m" instead.
+    """
+    peak = 0.0
+    for y in series:
+        y = np.asarray(y, dtype=float)
+        y = np.abs(y[np.isfinite(y)])
+        if len(y):
+            peak = max(peak, float(y.max()))
+    if peak == 0.0 or 1e-2 <= peak < 1e5:
+        return 1.0, ""
+    exp = int(np.floor(np.log10(peak)))
+    return 10.0 ** -exp, f"$10^{{{exp}}}$ "
+
+
+def _wrap(a):
+    """Angle(s) wrapped to (-pi, pi]."""
+    return np.pi - np.mod(np.pi - a, 2.0 * np.pi)
+
+
+def _case(result):
+    name = str(result.mission).lower()
+    for key in _PAPER_FIGS:
+        if name == key or name.startswith(key + "-") or name.startswith(key + "_"):
+            return key
+    return None
+
+
+def _title(result, what, key):
+    ref = _PAPER_FIGS.get(_case(result), {}).get(key)
+    title = f"{result.mission}: {what}" + (f" (cf. paper {ref})" if ref else "")
+    notes = []
+    if getattr(result, "message", "finished") != "finished":
+        notes.append(f"stopped: {result.message}")
+    missed = result.missed()
+    if missed:
+        notes.append("missed waypoints: " + _number_list(missed))
+    return title + ("\n" + "; ".join(notes) if notes else "")
+
+
+def _number_list(numbers, limit=12):
+    numbers = list(map(str, numbers))
+    return ", ".join(numbers if len(numbers) <= limit else numbers[:limit] + ["..."])
+
+
+def _label_every(n):
+    return 1 if n <= MAX_WP_LABELS else int(ceil(n / 10.0))
+
+
+def _labelled(n):
+    """0-based waypoint indices that get a number: all, or every k-th plus first and last."""
+    k = _label_every(n)
+    return sorted(set(range(0, n, k)) | ({n - 1} if n else set()))
+
+
+def _hit_times(result):
+    h = np.asarray(result.hit_time, dtype=float)
+    idx = np.flatnonzero(np.isfinite(h))
+    return idx, h[idx]
+
+
+def _mark_hits(axes, result, label_top=True):
+    """Thin grey vertical lines at the waypoint hit times; numbers above the top panel."""
+    idx, times = _hit_times(result)
+    if len(times) == 0:
+        return
+    style = dict(_HIT_STYLE, colors="0.84") if len(times) > 20 else _HIT_STYLE
+    for ax in axes:
+        ax.vlines(times, 0, 1, transform=ax.get_xaxis_transform(), **style)
+    if label_top:
+        ax = axes[0]
+        show = set(_labelled(len(result.waypoints)))
+        tr = ax.get_xaxis_transform()
+        for i, t in zip(idx, times):
+            if i in show:
+                ax.text(t, 1.01, str(i + 1), transform=tr, ha="center", va="bottom",
+                        fontsize=7, color="0.35", clip_on=False)
+
+
+def _stacked(n_panels, height=2.3, width=8.0):
+    """Figure with n stacked panels sharing the time axis.
+
+    Fixed margins (in inches) instead of a layout engine: constrained layout costs
+    about as much as drawing the figure, and these figures all look alike.
+    """
+    top_in, bottom_in, left_in, right_in, gap_in = 0.95, 0.55, 0.95, 0.2, 0.12
+    fig_h = top_in + bottom_in + height * n_panels
+    fig = Figure(figsize=(width, fig_h), dpi=DPI)
+    fig.subplots_adjust(left=left_in / width, right=1 - right_in / width,
+                        bottom=bottom_in / fig_h, top=1 - top_in / fig_h)
+    axes_h = (height * n_panels - gap_in * (n_panels - 1)) / n_panels
+    fig.subplots_adjust(hspace=gap_in / axes_h)
+    axes = fig.subplots(n_panels, 1, sharex=True, squeeze=False)[:, 0]
+    for ax in axes:
+        ax.grid(True, lw=0.4, alpha=0.5)
+        ax.ticklabel_format(axis="y", useOffset=False)   # no "+6.89e1" offsets; see _scaled
+    axes[-1].set_xlabel("time t (s)")
+    return fig, axes
+
+
+def _time_limits(axes, t):
+    if len(t) > 1 and np.isfinite(t[[0, -1]]).all() and t[-1] > t[0]:
+        axes[-1].set_xlim(t[0], t[-1])
+
+
+def _save(fig, path):
+    path = Path(path)
+    with atomic_file(path, "wb") as f:
+        fig.savefig(f, format="png", dpi=DPI)
+    return path
+
+
+def _hit_note(result):
+    n_wp = len(result.waypoints)
+    k = _label_every(n_wp)
+    every = "" if k == 1 else f", every {k}th numbered"
+    return f"grey lines: waypoint hits ({int(result.hit.sum())}/{n_wp}{every})"
+
+
+# ---------------------------------------------------------------------------- figures
+
+def _vertical(z_ned, paper_frame):
+    """(values, label) for the vertical position axis."""
+    z_ned = np.asarray(z_ned, dtype=float)
+    if paper_frame:
+        return -z_ned, "z (m, paper frame: -depth)"
+    return z_ned, "depth z (m, NED, down)"
+
+
+def _waypoint_labels(pts, tol=1e-3):
+    """[(index, text)] for the waypoints to number; ones closer than tol share a label ("2, 6").
+
+    pts: (n, k) positions as drawn (3-D, or north/east for the plan view).
+    """
+    groups = []   # [(position, [indices])]
+    for j in _labelled(len(pts)):
+        for p, js in groups:
+            if np.linalg.norm(pts[j] - p) <= tol:
+                js.append(j)
+                break
+        else:
+            groups.append((pts[j], [j]))
+    return [(js[0], ", ".join(str(j + 1) for j in js)) for _, js in groups]
+
+
+def _span(pts):
+    pts = np.asarray(pts, dtype=float)
+    if not len(pts) or not np.isfinite(pts).all():
+        return 1.0
+    return float(np.max(np.ptp(pts, axis=0))) or 1.0
+
+
+def _path(result):
+    """Decimated positions (NED) for drawing a path, and the first and last finite ones."""
+    pos = np.asarray(result.x[:, :3], dtype=float)
+    ok = np.isfinite(pos).all(axis=1)
+    good = np.flatnonzero(ok)
+    ends = (pos[good[0]], pos[good[-1]]) if len(good) else (None, None)
+    i = stride_indices(len(pos))
+    return _finite(pos[i]), ends
+
+
+def trajectory_figure(result, path, paper_frame=True):
+    """The 3-D trajectory (paper Figs. 2 and 18) written to path (PNG). Returns the Path.
+
+    paper_frame=True: vertical axis z = -depth (the paper's sign); otherwise NED depth
+    on an inverted axis. Either way a dive goes down the plot.
+    """
+    pos, (first, last) = _path(result)
+    z, zlabel = _vertical(pos[:, 2], paper_frame)
+    wp = np.asarray(result.waypoints, dtype=float)
+    wz, _ = _vertical(wp[:, 2], paper_frame)
+    hit = result.hit
+
+    fig = Figure(figsize=(8.0, 6.6), dpi=DPI)
+    ax = fig.add_axes((0.0, 0.0, 0.93, 0.9), projection="3d")
+    ax.plot(wp[:, 0], wp[:, 1], wz, ls="--", lw=0.8, color="0.55", label="waypoint legs")
+    ax.plot(pos[:, 0], pos[:, 1], z, lw=1.4, color="tab:blue", label="AUV path")
+    ax.scatter(wp[hit, 0], wp[hit, 1], wz[hit], s=28, marker="o", color="tab:red",
+               depthshade=False, label="waypoint (hit)")
+    if (~hit).any():
+        ax.scatter(wp[~hit, 0], wp[~hit, 1], wz[~hit], s=50, marker="x", color="k",
+                   depthshade=False, label="waypoint (missed)")
+    for j, text in _waypoint_labels(wp, tol=1e-3 * _span(wp)):
+        ax.text(wp[j, 0], wp[j, 1], wz[j], "  " + text, fontsize=9, color="darkred")
+    if first is not None:
+        for p, kw in ((first, dict(s=70, marker="^", color="tab:green", label="start")),
+                      (last, dict(s=45, marker="s", color="k", label="end"))):
+            pz, _ = _vertical(p[2:3], paper_frame)
+            ax.scatter([p[0]], [p[1]], pz, depthshade=False, **kw)
+    ax.set_xlabel("x (m, north)")
+    ax.set_ylabel("y (m, east)")
+    ax.set_zlabel(zlabel)
+    if not paper_frame:
+        ax.invert_zaxis()
+    ax.set_box_aspect((1.0, 1.0, 0.7), zoom=0.95)
+    ax.view_init(elev=22, azim=-60)
+    ax.legend(loc="upper left", fontsize=8, bbox_to_anchor=(0.02, 0.98))
+    n = len(wp)
+    k = _label_every(n)
+    sub = f"{n} waypoints" + ("" if k == 1 else f", every {k}th numbered")
+    fig.suptitle(_title(result, f"3-D trajectory ({sub})", "trajectory"), fontsize=11,
+                 y=0.98, va="top")
+    return _save(fig, path)
+
+
+def plan_view_figure(result, path):
+    """North vs east (north up, east right), waypoints numbered. Returns the Path."""
+    pos, (first, last) = _path(result)
+    wp = np.asarray(result.waypoints, dtype=float)
+    hit = result.hit
+    fig = Figure(figsize=(7.0, 7.0), dpi=DPI)
+    fig.subplots_adjust(left=0.12, right=0.96, bottom=0.08, top=0.9)
+    ax = fig.add_subplot()
+    ax.plot(wp[:, 1], wp[:, 0], ls="--", lw=0.8, color="0.55", label="waypoint legs")
+    ax.plot(pos[:, 1], pos[:, 0], lw=1.3, color="tab:blue", label="AUV path")
+    ax.scatter(wp[hit, 1], wp[hit, 0], s=28, color="tab:red", zorder=5, label="waypoint (hit)")
+    if (~hit).any():
+        ax.scatter(wp[~hit, 1], wp[~hit, 0], s=50, marker="x", color="k", zorder=5,
+                   label="waypoint (missed)")
+    for j, text in _waypoint_labels(wp[:, :2], tol=0.04 * _span(wp[:, :2])):
+        ax.annotate(text, (wp[j, 1], wp[j, 0]), xytext=(4, 4), textcoords="offset points",
+                    fontsize=9, color="darkred")
+    if first is not None:
+        ax.scatter([first[1]], [first[0]], s=70, marker="^", color="tab:green", zorder=6,
+                   label="start")
+        ax.scatter([last[1]], [last[0]], s=45, marker="s", color="k", zorder=6, label="end")
+    ax.set_xlabel("y (m, east)")
+    ax.set_ylabel("x (m, north)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, lw=0.4, alpha=0.5)
+    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), fontsize=8, ncol=5,
+              frameon=False, handlelength=1.6, columnspacing=1.0)
+    fig.suptitle(_title(result, "plan view (north up)", "plan"), fontsize=11, y=0.99, va="top")
+    return _save(fig, path)
+
+
+def position_errors_figure(result, path):
+    """e_x, e_y, e_z (m) vs time, and the distance to the active waypoint on a log scale.
+
+    e = eta - eta_d as recorded (the paper's eq. 10). The linear panels read like the
+    paper's Figs. 3-5. The bottom panel shows what the hit test uses, the distance to
+    the active waypoint, against the acceptance radius (0.1 m in the paper), which is
+    invisible on a linear axis spanning hundreds of metres. In paper mode eta_d is the
+    waypoint, so that distance is ||e_p||; in smooth mode it is not (e is the error to
+    the moving reference).
+    """
+    t = np.asarray(result.t, dtype=float)
+    e = np.asarray(result.e[:, :3], dtype=float)
+    fig, axes = _stacked(4, height=1.9)
+    for k, (ax, name) in enumerate(zip(axes[:3], ("x", "y", "z"))):
+        tk, yk = _envelope(t, e[:, k])
+        f, prefix = _scaled(yk)
+        ax.plot(tk, yk * f, lw=1.1, color=_C[k])
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_ylabel(f"$e_{name}$ ({prefix}m)")
+    ax = axes[3]
+    floor = 1e-6
+    wp = np.asarray(result.waypoints, dtype=float)
+    active = np.clip(np.asarray(result.active, dtype=np.int64), 0, max(len(wp) - 1, 0))
+    if len(wp) and len(active) == len(t):
+        diff = np.asarray(result.x[:, :3], dtype=float) - wp[active]
+    else:
+        diff = e
+    dist = np.sqrt(np.einsum("ij,ij->i", diff, diff))
+    ax.plot(*_envelope(t, np.maximum(dist, floor)), lw=1.0, color="tab:purple",
+          label="distance to active waypoint")
+    ax.set_yscale("log")
+    ax.yaxis.set_minor_locator(NullLocator())   # 8 minor ticks a decade cost more than they tell
+    radius = float((result.settings or {}).get("acceptance_radius_m", ACCEPTANCE_M))
+    ax.axhline(radius, color="tab:green", lw=1.0, ls="--", label=f"acceptance radius {radius:g} m")
+    idx, times = _hit_times(result)
+    closest = np.asarray(result.closest, dtype=float)[idx]
+    if len(times):
+        # At the hit sample the record already refers to the next waypoint, so mark the
+        # closest approach to the waypoint that was hit (just under the radius).
+        ax.plot(times, np.maximum(np.where(np.isfinite(closest), closest, radius), floor),
+                ls="none", marker="v", ms=4, color="tab:red", label="hit (closest approach)")
+    good = np.concatenate([dist, closest])
+    good = good[np.isfinite(good) & (good > 0)]
+    if len(good):
+        lo = max(floor, min(good.min(), radius) / 3.0)
+        ax.set_ylim(lo, max(good.max(), radius) * 40.0)   # headroom for the legend
+        ax.axhspan(lo, radius, color="tab:green", alpha=0.12, lw=0)
+    ax.set_ylabel("distance (m, log)")
+    ax.legend(loc="upper right", fontsize=8, ncol=3)
+    _mark_hits(axes, result)
+    _time_limits(axes, t)
+    fig.suptitle(_title(result, r"position errors $e = \eta - \eta_d$ (NED)", "errors")
+                 + "\n" + _hit_note(result), fontsize=11, y=0.99, va="top")
+    return _save(fig, path)
+
+
+def attitude_figure(result, path):
+    """phi, theta, psi (deg) vs time, the desired values (eta_d) dashed.
+
+    psi is drawn unwrapped (continuous) and psi_d on the same branch, so a vehicle that
+    circles (Case 2) shows a steady drift rather than +-180 deg jumps.
+    """
+    t = np.asarray(result.t, dtype=float)
+    ang = np.array(result.x[:, 3:6], dtype=float)
+    des = np.array(result.eta_d[:, 3:6], dtype=float)
+    psi = ang[:, 2]
+    ok = np.isfinite(psi)
+    psi[ok] = np.unwrap(psi[ok])
+    des[:, 2] = psi + _wrap(des[:, 2] - psi)
+    names = (r"roll $\phi$ ({}deg)", r"pitch $\theta$ ({}deg, + nose up)",
+             r"yaw $\psi$ ({}deg, unwrapped)")
+    fig, axes = _stacked(3)
+    for k, ax in enumerate(axes):
+        (ta, a), (td, d) = _envelope(t, ang[:, k]), _envelope(t, des[:, k])
+        a, d = np.degrees(a), np.degrees(d)
+        f, prefix = _scaled(a, d)
+        ax.plot(ta, a * f, lw=1.2, color=_C[k])
+        ax.plot(td, d * f, lw=1.0, ls="--", color="k")
+        ax.set_ylabel(names[k].format(prefix))
+    # One legend for all panels, above them (loc="best" is slow on long lines and may
+    # still cover data).
+    fig.legend(handles=[Line2D([], [], color="0.3", lw=1.2, label="actual (solid)"),
+                        Line2D([], [], color="k", lw=1.0, ls="--", label=r"desired $\eta_d$")],
+               loc="upper right", bbox_to_anchor=(0.975, 0.995), fontsize=8, ncol=1)
+    _mark_hits(axes, result)
+    _time_limits(axes, t)
+    fig.suptitle(_title(result, "attitude", "attitude") + "\n" + _hit_note(result),
+                 fontsize=11, y=0.99, va="top")
+    return _save(fig, path)
+
+
+def _three(result, path, data, labels, what, key):
+    t = np.asarray(result.t, dtype=float)
+    data = np.asarray(data, dtype=float)
+    fig, axes = _stacked(3)
+    for k, ax in enumerate(axes):
+        tk, yk = _envelope(t, data[:, k])
+        f, prefix = _scaled(yk)
+        ax.plot(tk, yk * f, lw=1.1, color=_C[k])
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_ylabel(labels[k].format(prefix))
+    _mark_hits(axes, result)
+    _time_limits(axes, t)
+    fig.suptitle(_title(result, what, key) + "\n" + _hit_note(result), fontsize=11,
+                 y=0.99, va="top")
+    return _save(fig, path)
+
+
+def forces_figure(result, path):
+    """F_x, F_y, F_z (N, earth frame: tau_eta[:, :3]) vs time."""
+    return _three(result, path, result.tau_eta[:, :3],
+                  ("$F_x$ ({}N, north)", "$F_y$ ({}N, east)", "$F_z$ ({}N, down)"),
+                  "control forces, earth frame", "forces")
+
+
+def moments_figure(result, path):
+    """tau_phi, tau_theta, tau_psi (N m, tau_eta[:, 3:]) vs time."""
+    return _three(result, path, result.tau_eta[:, 3:],
+                  (r"$\tau_\phi$ ({}N m)", r"$\tau_\theta$ ({}N m)", r"$\tau_\psi$ ({}N m)"),
+                  "applied moments, earth frame", "moments")
+
+
+def current_figure(result, path):
+    """Current velocity components in {n} (m/s) vs time."""
+    return _three(result, path, result.v_c,
+                  ("$v_c$ north ({}m/s)", "$v_c$ east ({}m/s)", "$v_c$ down ({}m/s)"),
+                  f"ocean current ({result.current_model})", "current")
+
+
+def make_figures(result, folder, paper_frame=True):
+    """Write the run's PNG figures into folder (created if needed); return their Paths.
+
+    current.png only when the run had a current (``result.current_model != "none"``).
+    paper_frame applies to the trajectory's vertical axis (see trajectory_figure).
+    """
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    jobs = [
+        (trajectory_figure, "trajectory_3d.png", {"paper_frame": paper_frame}),
+        (plan_view_figure, "plan_view.png", {}),
+        (position_errors_figure, "position_errors.png", {}),
+        (attitude_figure, "attitude.png", {}),
+        (forces_figure, "forces.png", {}),
+        (moments_figure, "moments.png", {}),
+    ]
+    if result.current_model != "none":
+        jobs.append((current_figure, "current.png", {}))
+    # Matplotlib makes tens of thousands of small objects per figure; with numba's
+    # compiled modules in the heap, the cyclic collector's full passes cost 10-20 % of
+    # the run. Pause it here (the figures' cycles are collected afterwards).
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return [make(result, folder / name, **kw) for make, name, kw in jobs]
+    finally:
+        if was_enabled:
+            gc.enable()
