@@ -27,4 +27,6 @@ gains:
   damping_ratio: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
 simulation:
   dt_s: 0.01
+  # the plant and the law step at 100 Hz; the time series keeps every 10th step (10 Hz)
+  record_every: 10
   time_limit_s: 1000.0

@@ -89,4 +89,6 @@ current:
   vertical_angle_deg: {mean: 0.0, mu_per_s: 0.05, noise_intensity: 0.05, min: -5.0, max: 5.0}
 simulation:
   dt_s: 0.01
+  # the plant and the law step at 100 Hz; the time series keeps every 10th step (10 Hz)
+  record_every: 10
   time_limit_s: 4000.0
