@@ -15,7 +15,9 @@ import json
 import logging
 import math
 import os
+import signal
 import socket
+import threading
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -26,7 +28,7 @@ from ..batch import run_one, variant
 from ..errors import InputError
 from .sampling import draw
 from .spec import campaign_from_payload
-from .store import Store
+from .store import Store, check_target, db_path, stored_ids
 
 MAX_CHUNK = 50
 
@@ -138,11 +140,12 @@ class Outcome:
 @contextmanager
 def dask_client(scheduler=None, workers=None):
     """A distributed.Client: on an embedded LocalCluster, or connected to scheduler."""
+    import dask
     from distributed import Client, LocalCluster
 
     if scheduler:
         try:
-            client = Client(scheduler, timeout="15s")
+            client = Client(scheduler, timeout=dask.config.get("distributed.comm.timeouts.connect"))
         except (OSError, TimeoutError, ValueError) as err:
             raise InputError("--scheduler", scheduler, f"cannot connect to the Dask scheduler ({err})") from None
         try:
@@ -151,8 +154,11 @@ def dask_client(scheduler=None, workers=None):
             client.close()
         return
     n = workers or os.cpu_count() or 1
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                           silence_logs=logging.ERROR)
+    with _workers_ignore_sigint():
+        # dashboard_address ":0": the scheduler's HTTP server (and the dashboard, with bokeh) on a free
+        # port, so that two campaigns (or another cluster on 8787) do not collide
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
+                               silence_logs=logging.ERROR)
     client = Client(cluster)
     try:
         yield client, "local Dask cluster"
@@ -161,6 +167,21 @@ def dask_client(scheduler=None, workers=None):
             client.close(timeout=10)
         finally:
             cluster.close(timeout=10)
+
+
+@contextmanager
+def _workers_ignore_sigint():
+    """Start worker processes with SIGINT ignored (inherited across exec): Ctrl-C in a terminal
+    reaches the whole process group, and it is the main process's to handle, closing the
+    cluster in order, not every worker's to die of with a traceback."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def _worker_count(client, wait_s=60.0):
@@ -205,34 +226,39 @@ def run_campaign(campaign, folder, resume=False, scheduler=None, workers=None, c
     on_start(description, n_workers) once the cluster is up. Ctrl-C (KeyboardInterrupt)
     stops it cleanly: committed chunks stay, the Outcome says interrupted."""
     start = time.perf_counter()
-    store = Store.open(campaign, folder, resume=resume)
-    outcome = None
-    try:
-        done = store.done_ids()
-        total = campaign.runs
-        missing = [i for i in range(total) if i not in done]
-        outcome = Outcome(str(folder), str(store.path), total, total - len(missing))
+    meta = check_target(campaign, folder, resume)     # before anything is created or started
+    total = campaign.runs
+    done = set(stored_ids(db_path(folder))) if meta is not None else set()
+    if all(i in done for i in range(total)):
+        store = Store.open(campaign, folder, resume=resume)       # records the run count
+        store.close()
+        outcome = Outcome(str(folder), str(store.path), total, total, elapsed_s=time.perf_counter() - start)
         if progress is not None:
-            progress(outcome.stored, total)
-        if not missing:
-            return outcome
-        with dask_client(scheduler, workers) as (client, description):
-            n_workers = _worker_count(client)
-            if scheduler:
-                _check_workers(client)
-            outcome.workers, outcome.cluster = n_workers, description
+            progress(total, total)
+        return outcome
+    with dask_client(scheduler, workers) as (client, description):
+        n_workers = _worker_count(client)
+        if scheduler:
+            _check_workers(client)
+        store = Store.open(campaign, folder, resume=resume)
+        try:
+            done = store.done_ids()
+            missing = [i for i in range(total) if i not in done]
+            outcome = Outcome(str(folder), str(store.path), total, total - len(missing),
+                              workers=n_workers, cluster=description)
             if on_start is not None:
                 on_start(description, n_workers)
+            if progress is not None:
+                progress(outcome.stored, total)
             size = chunk_size_for(campaign, len(missing), n_workers, chunk_size)
             payload = campaign.payload()
             chunks = [missing[k:k + size] for k in range(0, len(missing), size)]
             futures = {client.submit(run_chunk, payload, ids, pure=False): ids for ids in chunks}
             _consume(futures, store, outcome, progress)
-        return outcome
-    finally:
-        if outcome is not None:
-            outcome.elapsed_s = time.perf_counter() - start
-        store.close()
+        finally:
+            store.close()
+    outcome.elapsed_s = time.perf_counter() - start
+    return outcome
 
 
 def _consume(futures, store, outcome, progress):

@@ -438,7 +438,8 @@ def _base_mission(spec, path):
         try:
             base = variant(base, _component_overrides(spec.overrides, base.spec.model_dump(mode="json")))
         except InputError as err:
-            raise InputError(path, f"overrides.{_culprit(err, spec.overrides)}", _problem(err)) from None
+            key = _culprit(err, spec.overrides)
+            raise InputError(path, f"overrides.{key}", _problem(err, key)) from None
     return base
 
 
@@ -466,8 +467,10 @@ def _culprit(err, keys):
     return next(iter(keys)) if len(keys) == 1 else field_
 
 
-def _problem(err):
-    return err.problem if not err.field else f"{err.field}: {err.problem}"
+def _problem(err, key=None):
+    if not err.field or err.field == key or (key and err.field == split_component(key)[0]):
+        return err.problem
+    return f"{err.field}: {err.problem}"
 
 
 def _check_parameters(campaign):
@@ -496,7 +499,8 @@ def _check_parameters(campaign):
                 final = applied_value(dist, key, value, campaign.base_data)
                 variant(base, _component_overrides({key: final}, campaign.base_data))
             except InputError as err:
-                raise InputError(campaign.path, where, f"{label} gives {_problem(err)}") from None
+                raise InputError(campaign.path, where,
+                                 f"{label} ({_brief(value)}) is invalid: {_problem(err, key)}") from None
     # all parameters at once (one representative each), for cross-field checks
     if spec.parameters:
         final = {}
@@ -506,5 +510,11 @@ def _check_parameters(campaign):
         try:
             variant(base, _component_overrides(final, campaign.base_data))
         except InputError as err:
-            raise InputError(campaign.path, f"parameters.{_culprit(err, final)}",
-                             f"together with the other parameters: {_problem(err)}") from None
+            key = _culprit(err, final)
+            raise InputError(campaign.path, f"parameters.{key}",
+                             f"together with the other parameters: {_problem(err, key)}") from None
+
+
+def _brief(value):
+    text = json.dumps(value)
+    return text if len(text) <= 60 else text[:57] + "..."

@@ -266,6 +266,15 @@ def open_readonly(path):
     return _connect(path, readonly=True)
 
 
+def stored_ids(path):
+    """Run ids stored in a campaign database (read-only)."""
+    con = open_readonly(path)
+    try:
+        return [r[0] for r in con.execute("SELECT run_id FROM runs")]
+    finally:
+        con.close()
+
+
 def load_rows(path, limit_runs=True):
     """All rows (dicts, by run id) and the meta of a campaign database (a file or its folder).
 
