@@ -66,3 +66,10 @@ def variant():
 @pytest.fixture(scope="session")
 def stages():
     return tau_stages
+
+
+def full_rate(name):
+    """A built-in mission recording every step (the built-ins record every 10th)."""
+    from auvguide.batch import variant
+
+    return variant(name, {"simulation.record_every": 1})

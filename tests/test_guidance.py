@@ -12,6 +12,7 @@ from auvguide.core import wrap_angle
 from auvguide.core.guidance import los_angles, trapezoid_profile
 from auvguide.core.law import tracking_error_into
 from auvguide.sim import simulate
+from conftest import full_rate
 
 HOLD = 1.0
 MAX_PITCH = np.deg2rad(80.0)
@@ -178,7 +179,7 @@ def test_trapezoid_before_start_and_empty_leg():
 
 @pytest.fixture(scope="module")
 def case1_smooth():
-    return simulate("case1-smooth")
+    return simulate(full_rate("case1-smooth"))
 
 
 def test_smooth_reference_is_continuous_and_speed_bounded(case1_smooth):

@@ -235,6 +235,7 @@ WEIGHT_MISMATCH_GAINS = {
 def mismatched_mission(name, scales, gains=None, time_limit_s=None):
     spec = load_mission(name).spec.model_dump()
     spec["controller"].update(scales)
+    spec["simulation"]["record_every"] = 1
     if gains is not None:
         spec["gains"] = gains
     if time_limit_s is not None:

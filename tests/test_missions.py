@@ -16,6 +16,7 @@ from auvguide.missions import build_mission, builtin_missions, load_mission
 from auvguide.missions.schema import MissionFile
 from auvguide.results import COLUMNS, load_summary, load_timeseries
 from auvguide.sim import simulate
+from conftest import full_rate
 
 ACCEPTANCE_M = 0.1
 
@@ -56,7 +57,7 @@ def results():
 
     def get(name):
         if name not in cache:
-            cache[name] = simulate(name)
+            cache[name] = simulate(full_rate(name))
         return cache[name]
     return get
 

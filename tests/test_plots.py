@@ -13,6 +13,7 @@ from matplotlib.figure import Figure  # noqa: E402
 
 from auvguide import plots  # noqa: E402
 from auvguide.sim import simulate  # noqa: E402
+from conftest import full_rate
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 BASE = ["trajectory_3d.png", "plan_view.png", "position_errors.png", "attitude.png",
@@ -21,7 +22,7 @@ BASE = ["trajectory_3d.png", "plan_view.png", "position_errors.png", "attitude.p
 
 @pytest.fixture(scope="module")
 def case1():
-    return simulate("case1")
+    return simulate(full_rate("case1"))
 
 
 def capture(monkeypatch):
