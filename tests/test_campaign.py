@@ -548,3 +548,35 @@ def test_unreachable_scheduler(spec_file, tmp_path):
         r = invoke("campaign", spec_file, "--scheduler", "tcp://127.0.0.1:9", "--out", tmp_path / "out")
     assert r.exit_code == 2 and "cannot connect to the Dask scheduler" in r.output
     assert not (tmp_path / "out").exists()
+
+
+def test_invalid_draw_is_stored_as_such(tmp_path):
+    """An untruncated normal can leave a field's range: that run is stored as an invalid variant."""
+    data = campaign_data(runs=40)
+    data["parameters"] = {"controller.mass_scale": {"normal": {"mean": 0.3, "std": 0.3}}}
+    campaign = load_campaign(write_yaml(tmp_path / "c.yaml", data))        # the mean is valid
+    from auvguide.campaign import run_row
+
+    rows = [run_row(campaign, i) for i in range(40)]
+    bad = [r for r in rows if r["status"] == "invalid variant"]
+    assert bad and len(bad) < 40
+    for r in bad:
+        assert r["success"] == 0 and r["controller.mass_scale"] <= 0
+        assert r["error"].startswith("controller.mass_scale: ") and r["max_tracking_error_m"] is None
+    assert all(r["controller.mass_scale"] > 0 for r in rows if r["status"] != "invalid variant")
+
+
+def test_existing_cluster_by_address(spec_file, two_workers, tmp_path):
+    """--scheduler: the campaign runs on a cluster it did not start (here a separate LocalCluster)."""
+    import logging
+
+    from distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0",
+                      silence_logs=logging.ERROR) as cluster:
+        r = invoke("campaign", spec_file, "--out", tmp_path / "remote", "--scheduler", cluster.scheduler_address,
+                   "--no-figures")
+        assert r.exit_code == 0, r.output
+        assert f"Dask scheduler {cluster.scheduler_address}: 2 workers" in " ".join(r.output.split())
+        assert len(cluster.workers) == 2                 # the campaign leaves the cluster running
+    assert table(tmp_path / "remote" / DB_NAME) == table(two_workers)

@@ -28,7 +28,7 @@ from ..batch import run_one, variant
 from ..errors import InputError
 from .sampling import draw
 from .spec import campaign_from_payload
-from .store import Store, check_target, db_path, stored_ids
+from .store import FIXED, Store, check_target, db_path, stored_ids
 
 MAX_CHUNK = 50
 
@@ -84,9 +84,10 @@ def result_row(d, result, param_keys):
 
 def invalid_row(d, error, param_keys):
     """The row of a run whose drawn mission is not valid (e.g. a normal draw out of a field's range)."""
-    row = {"run_id": d.run_id, "current_seed": d.current_seed, "grid_index": d.grid_index,
-           "overrides": json.dumps(d.overrides, sort_keys=True), "samples": json.dumps(d.samples, sort_keys=True),
-           "success": 0, "status": "invalid variant", "error": f"{error.field}: {error.problem}"}
+    row = dict.fromkeys(FIXED)
+    row.update({"run_id": d.run_id, "current_seed": d.current_seed, "grid_index": d.grid_index,
+                "overrides": json.dumps(d.overrides, sort_keys=True), "samples": json.dumps(d.samples, sort_keys=True),
+                "success": 0, "status": "invalid variant", "error": f"{error.field}: {error.problem}"})
     row.update({k: _column(d.samples[k]) for k in param_keys})
     return row
 
