@@ -57,7 +57,7 @@ def test_batch_equals_single_runs_exactly():
     for p, s, one in zip(parallel, serial, singles):
         assert_same_outcome(p, one)
         assert_same_outcome(s, one)
-        assert len(p.t) == 0 and len(one.t) == one.steps // one_every + 1
+        assert len(p.t) == 0 and len(one.t) == len(kept_steps(one.steps, one_every))
     # the variants really differ (so a mix-up of the order would be caught)
     efforts = [r.control_effort for r in singles]
     assert len(set(efforts)) == len(efforts)
@@ -83,14 +83,14 @@ SERIES = ("x", "eta_d", "e", "tau", "tau_eta", "v_c", "active")
     ({"simulation.time_limit_s": 60.0, "simulation.control_period_s": 0.05}, 3),  # zero-order hold of 5 steps
 ])
 def test_record_every_keeps_every_kth_sample_and_changes_nothing(overrides, k):
-    """record_every = k records the steps j with j % k == 0, j = 0 .. steps: at t = 0, k dt,
-    2 k dt, ..., floor(steps / k) + 1 samples, each equal to that step of the record_every = 1 run."""
+    """record_every = k records the steps j with j % k == 0, j = 0 .. steps, and the final step:
+    t = 0, k dt, 2 k dt, ..., steps dt, each equal to that step of the record_every = 1 run."""
     full = simulate(variant("case1-current", {**overrides, "simulation.record_every": 1}))
     sparse = simulate(variant("case1-current", {**overrides, "simulation.record_every": k}))
     assert_same_outcome(full, sparse)
     assert len(full.t) == full.steps + 1
-    assert len(sparse.t) == full.steps // k + 1
-    steps_kept = np.arange(0, full.steps + 1, k)
+    steps_kept = kept_steps(full.steps, k)
+    assert len(sparse.t) == len(steps_kept)
     assert np.array_equal(sparse.t, steps_kept * full.dt)  # t = j dt exactly, as the kernel computes it
     assert np.array_equal(full.t, np.arange(full.steps + 1) * full.dt)
     for name in SERIES:
@@ -99,10 +99,16 @@ def test_record_every_keeps_every_kth_sample_and_changes_nothing(overrides, k):
     assert len(sparse.t) < len(full.t) and np.ptp(full.v_c[:, 0]) > 0
 
 
+def kept_steps(steps, k):
+    """The steps record_every = k keeps: every k-th from 0, and the last."""
+    return np.union1d(np.arange(0, steps + 1, k), [steps])
+
+
 def test_record_every_larger_than_the_run():
-    """Only the initial state is kept when k exceeds the number of steps."""
+    """Only the initial and the final state are kept when k exceeds the number of steps."""
     m = variant("case1-current", {"simulation.time_limit_s": 1.0, "simulation.stop_when_done": False,
                                   "simulation.record_every": 1000})
     r = simulate(m)
-    assert r.steps == 100 and len(r.t) == 1 and r.t[0] == 0.0
+    assert r.steps == 100 and len(r.t) == 2 and r.t[0] == 0.0 and r.t[1] == 100 * m.loop.dt
     assert np.array_equal(r.x[0], m.x0)
+    assert np.array_equal(r.x[1], simulate(variant(m, {"simulation.record_every": 1})).x[-1])

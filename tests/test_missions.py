@@ -184,8 +184,9 @@ def test_save_and_load_full_run(tmp_path):
     ts, s = check_saved(r, r.save(tmp_path / "run"))
     assert s["all_hit"] is True
     assert all(w["hit"] for w in s["waypoints"])
-    # the recorded rows are every 25th step
-    np.testing.assert_allclose(np.diff(ts["t_s"]), 25 * r.dt)
+    # the recorded rows are every 25th step, and the final one
+    np.testing.assert_allclose(np.diff(ts["t_s"][:-1]), 25 * r.dt)
+    assert ts["t_s"][-1] == pytest.approx(r.final_time)
 
 
 def test_save_and_load_unfinished_run(tmp_path):

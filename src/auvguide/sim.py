@@ -16,7 +16,7 @@ from .results import Result
 def allocate(mission, record=True):
     """Record and Outcome arrays sized for the mission (record=False: no time series)."""
     loop = mission.loop
-    n_rec = loop.n_steps_max // loop.record_every + 1 if record else 0
+    n_rec = loop.n_steps_max // loop.record_every + 2 if record else 0  # + the final state
     n_wp = len(mission.waypoints)
     out = Outcome(np.empty(n_wp), np.empty(n_wp), np.zeros(6, np.int64), np.zeros(3),
                   np.zeros(1, np.int64))

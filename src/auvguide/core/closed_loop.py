@@ -8,7 +8,8 @@ Per plant step k (t = k dt):
  2. every ``control_every`` steps: reference, law, optional saturation; the body
     force is then held (zero-order hold) until the next control sample. With
     ``continuous`` the law is evaluated at every RK4 stage instead (validation);
- 3. record every ``record_every``-th step (0: none), stop when done or diverged;
+ 3. record every ``record_every``-th step and the final one (0: none), stop when done
+    or diverged;
  4. one RK4 step, then the current is advanced by dt (held within the step).
 """
 
@@ -136,6 +137,7 @@ def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0
     out.closest[:] = np.inf
     out.saturated_steps[:] = 0
     out.totals[:] = 0.0
+    recorded = False
     init_reference(ref, x0, waypoints[0])
     init_current(current, cur)
     gm_phi = np.empty(3)
@@ -178,7 +180,8 @@ def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0
                 integral[i] = min(max(integral[i] + e[i] * dt_c, -gains.integral_limit[i]),
                                   gains.integral_limit[i])
         # 3. record, stop
-        if loop.record_every > 0 and k % loop.record_every == 0:
+        recorded = loop.record_every > 0 and k % loop.record_every == 0
+        if recorded:
             _record(rec, n_rec, t, x, eta_d, e, tau, v_c, min(active, n_wp - 1), ws)
             n_rec += 1
         if done and loop.stop_when_done:
@@ -217,5 +220,8 @@ def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0
         k += 1
         if (k & 4095) == 0:
             out.progress[0] = k
+    if loop.record_every > 0 and not recorded:  # the final state is always kept
+        _record(rec, n_rec, k * dt, x, eta_d, e, tau, v_c, min(active, n_wp - 1), ws)
+        n_rec += 1
     out.progress[0] = k
     return status, k, n_rec
