@@ -117,12 +117,23 @@ class Result:
         with atomic_file(folder / "timeseries.csv", "w") as f:
             np.savetxt(f, self.table(), delimiter=",", header=",".join(COLUMNS), comments="", fmt="%.10g")
         with atomic_file(folder / "summary.json", "w") as f:
-            json.dump(self.summary(), f, indent=2, allow_nan=False)
+            json.dump(_finite_or_null(self.summary()), f, indent=2, allow_nan=False)
         return folder
 
 
 _UMASK = os.umask(0)
 os.umask(_UMASK)
+
+
+def _finite_or_null(value):
+    """JSON has no NaN or infinity: such numbers (a diverged run's) become null."""
+    if isinstance(value, dict):
+        return {k: _finite_or_null(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite_or_null(v) for v in value]
+    if isinstance(value, float) and not np.isfinite(value):
+        return None
+    return value
 
 
 @contextmanager
