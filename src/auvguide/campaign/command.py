@@ -88,7 +88,8 @@ def campaign_main(spec, out_dir=None, runs=None, scheduler=None, workers=None, r
     db = db_path(folder)
     report, written = write_report(db, figures=figures)
     out.print(report_table(report))
-    out.print(worst_table(report))
+    if report["worst_runs"]:
+        out.print(worst_table(report))
     if outcome is not None and outcome.computed:
         out.print(f"{outcome.computed} runs computed in {outcome.elapsed_s:.1f} s on {outcome.cluster} "
                   f"({outcome.computed / max(outcome.elapsed_s, 1e-9):.1f} runs/s, cluster start included)",
@@ -132,7 +133,7 @@ def report_table(report):
         table.add_column(name, justify="right", no_wrap=True)
     for col, label, unit, pop in METRICS:
         m = report["metrics"][col]
-        table.add_row(SHORT_LABELS.get(col, label), unit, f"{m['count']} {pop[:4]}.",
+        table.add_row(SHORT_LABELS.get(col, label), unit, f"{m['count']} {'all' if pop == 'all' else 'ok'}",
                       *(_fmt(m.get(k)) for k in ("p5", "p50", "p95", "max")))
     return table
 

@@ -164,10 +164,26 @@ def dask_client(scheduler=None, workers=None):
     try:
         yield client, "local Dask cluster"
     finally:
+        # an orderly shutdown: workers' heartbeats racing the closing scheduler log errors that
+        # mean nothing here (task failures reach us through their futures)
+        quiet = logging.getLogger("distributed")
+        level = quiet.level
+        try:
+            client.run(_quiet_logs, on_error="ignore")
+        except Exception:  # noqa: BLE001  (the cluster may already be half gone)
+            pass
+        quiet.setLevel(logging.CRITICAL)
         try:
             client.close(timeout=10)
         finally:
-            cluster.close(timeout=10)
+            try:
+                cluster.close(timeout=10)
+            finally:
+                quiet.setLevel(level)
+
+
+def _quiet_logs():
+    logging.getLogger("distributed").setLevel(logging.CRITICAL)
 
 
 @contextmanager
