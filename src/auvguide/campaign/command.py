@@ -14,6 +14,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 from ..batch import variant
+from ..core.status import FINISHED, MESSAGES, NON_FINITE, PITCH_SINGULAR, TIME_LIMIT
 from ..datafile import validate
 from ..errors import InputError
 from ..missions import build_mission
@@ -113,7 +114,17 @@ def campaign_main(spec, out_dir=None, runs=None, scheduler=None, workers=None, r
 
 
 def _fmt(v, digits=4):
-    return "-" if v is None else f"{v:.{digits}g}"
+    if v is None:
+        return "-"
+    if 1e3 <= abs(v) < 1e7:
+        return f"{v:.0f}" if digits < 6 or abs(v) >= 1e5 else f"{v:.{digits}g}"
+    if v == 0 or 1e-3 <= abs(v) < 1e3:
+        return f"{v:.{digits}g}"
+    return f"{v:.3g}"
+
+
+SHORT_STATUS = {MESSAGES[FINISHED]: "ok", MESSAGES[TIME_LIMIT]: "time limit", MESSAGES[NON_FINITE]: "diverged",
+                MESSAGES[PITCH_SINGULAR]: "pitch near 90 deg"}
 
 
 SHORT_LABELS = {"max_error_at_hits_m": "max error at hits", "max_tracking_error_m": "max tracking error",
@@ -127,13 +138,12 @@ def report_table(report):
              + (f"{100 * rate:.1f} % (95 % CI {100 * lo:.1f}-{100 * hi:.1f} %)" if rate is not None else "-"))
     table = Table(title=title)
     table.add_column("metric", no_wrap=True)
-    table.add_column("unit", no_wrap=True)
     table.add_column("runs", no_wrap=True)
     for name in ("p5", "p50", "p95", "max"):
         table.add_column(name, justify="right", no_wrap=True)
     for col, label, unit, pop in METRICS:
         m = report["metrics"][col]
-        table.add_row(SHORT_LABELS.get(col, label), unit, f"{m['count']} {'all' if pop == 'all' else 'ok'}",
+        table.add_row(f"{SHORT_LABELS.get(col, label)} ({unit})", f"{m['count']} {'all' if pop == 'all' else 'ok'}",
                       *(_fmt(m.get(k)) for k in ("p5", "p50", "p95", "max")))
     return table
 
@@ -141,14 +151,14 @@ def report_table(report):
 def worst_table(report):
     table = Table(title=f"worst {len(report['worst_runs'])} runs: {report['worst_runs_order']}")
     table.add_column("run", justify="right", no_wrap=True)
-    table.add_column("status", overflow="fold")
+    table.add_column("status", no_wrap=True)
     table.add_column("hit", justify="right", no_wrap=True)
     table.add_column("max err (m)", justify="right", no_wrap=True)
     table.add_column("time (s)", justify="right", no_wrap=True)
     table.add_column("drawn parameters", overflow="fold")
     for w in report["worst_runs"]:
-        drawn = "\n".join(f"{_short_key(k)}={_short(v)}" for k, v in w["samples"].items())
-        status = "[green]ok[/]" if w["success"] else f"[red]{w['status']}[/]"
+        drawn = "  ".join(f"{_short_key(k)}={_short(v)}" for k, v in w["samples"].items())
+        status = "[green]ok[/]" if w["success"] else f"[red]{SHORT_STATUS.get(w['status'], w['status'])}[/]"
         table.add_row(str(w["run_id"]), status, str(w["waypoints_hit"] if w["waypoints_hit"] is not None else "-"),
                       _fmt(w["max_tracking_error_m"]), _fmt(w["completion_time_s"], 6), drawn)
     return table
@@ -161,7 +171,7 @@ def _short_key(key):
 
 def _short(v):
     if isinstance(v, float):
-        return f"{v:.4g}"
+        return f"{v:.3g}"
     if isinstance(v, list):
         return "[" + ", ".join(_short(x) for x in v) + "]"
     return str(v)

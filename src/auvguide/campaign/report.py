@@ -11,6 +11,9 @@ cdfs.png           their empirical CDFs
 sensitivity.png    max tracking error against each scalar drawn parameter
 =================  =============================================================
 
+The figures leave out diverged runs (their "errors" are astronomically large and would
+flatten every axis) and say how many; report.json counts every run.
+
 Metric populations: the max position error at the hits and the max tracking error
 over every run that produced them (failures included: that is what robustness is
 about); completion time and control effort over successful runs only (a failed run
@@ -24,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.status import MESSAGES, NON_FINITE
 from ..results import atomic_file
 from .store import load_rows
 
@@ -35,6 +39,7 @@ METRICS = [
     ("control_effort_N_s", "control effort \u222b\u2016\u03c4\u2016dt", "N s", "successful"),
 ]
 PERCENTILES = (5, 50, 95)
+DIVERGED = MESSAGES[NON_FINITE]
 
 
 def wilson_interval(k, n, z=1.959963984540054):
@@ -132,6 +137,7 @@ def _panels(n):
 
 def make_figures(rows, report, folder):
     from matplotlib.figure import Figure
+    from matplotlib.ticker import MaxNLocator
 
     folder = Path(folder)
     name = report["campaign"]
@@ -139,18 +145,24 @@ def make_figures(rows, report, folder):
     title = f"{name}: {report['stored']} runs, success {100 * rate:.1f} %"
     written = []
 
+    # diverged runs are counted in report.json but not drawn: one 1e140 m "error" would flatten
+    # every histogram; the panel titles say how many were left out
+    drawn = [r for r in rows if r["status"] != DIVERGED]
+    left_out = len(rows) - len(drawn)
     fig_h, fig_c = Figure(figsize=(11, 7.5)), Figure(figsize=(11, 7.5))
     for fig in (fig_h, fig_c):
         fig.suptitle(title)
     for k, (col, label, unit, pop) in enumerate(METRICS):
-        values = metric_values(rows, col, pop)
-        stats = report["metrics"][col]
+        values = metric_values(drawn, col, pop)
+        stats = describe(values)
         ax_h = fig_h.add_subplot(2, 2, k + 1)
         ax_c = fig_c.add_subplot(2, 2, k + 1)
+        note = f"; {left_out} diverged not drawn" if left_out and pop == "all" else ""
         for ax in (ax_h, ax_c):
             ax.set_xlabel(f"{label} ({unit})")
-            ax.set_title(f"{pop} runs (n = {values.size})", fontsize=9)
+            ax.set_title(f"{pop} runs (n = {values.size}{note})", fontsize=9)
             ax.grid(True, alpha=0.3)
+            ax.xaxis.set_major_locator(MaxNLocator(6))
         if values.size == 0:
             continue
         ax_h.hist(values, bins=min(50, max(5, int(np.sqrt(values.size)))), color="tab:blue", alpha=0.8)
@@ -159,18 +171,19 @@ def make_figures(rows, report, folder):
         ax_c.step(xs, np.arange(1, xs.size + 1) / xs.size, where="post", color="tab:blue")
         ax_c.set_ylabel("fraction of runs \u2264 x")
         ax_c.set_ylim(0, 1.02)
-        for p, style in zip(PERCENTILES, (":", "--", ":")):
+        for j, (p, style) in enumerate(zip(PERCENTILES, (":", "--", ":"))):
             v = stats[f"p{p}"]
             for ax in (ax_h, ax_c):
                 ax.axvline(v, color="tab:red", linestyle=style, linewidth=1)
-            ax_h.text(v, ax_h.get_ylim()[1] * 0.97, f" p{p}", color="tab:red", fontsize=8, va="top")
+            ax_h.text(v, ax_h.get_ylim()[1] * (0.97 - 0.08 * j), f" p{p}", color="tab:red", fontsize=8, va="top")
+            ax_c.text(v, 0.05 + 0.08 * j, f" p{p}", color="tab:red", fontsize=8)
     for fig, fname in ((fig_h, "histograms.png"), (fig_c, "cdfs.png")):
         fig.tight_layout()
         written.append(_save(fig, folder / fname))
 
     # sensitivity: max tracking error against each scalar drawn parameter (vectors: per component)
     series = {}
-    for r in rows:
+    for r in drawn:
         for key, v in json.loads(r["samples"]).items():
             if isinstance(v, (int, float)) and not isinstance(v, bool):
                 series.setdefault(key, []).append((v, r))
@@ -182,7 +195,8 @@ def make_figures(rows, report, folder):
         keys = list(series)[:12]
         nr, nc = _panels(len(keys))
         fig = Figure(figsize=(4.2 * nc, 3.3 * nr))
-        fig.suptitle(f"{title}: max tracking error against the drawn parameters")
+        fig.suptitle(f"{title}: max tracking error against the drawn parameters"
+                     + (f" ({left_out} diverged run{'s' if left_out > 1 else ''} not drawn)" if left_out else ""))
         for k, key in enumerate(keys):
             ax = fig.add_subplot(nr, nc, k + 1)
             pts = [(x, r["max_tracking_error_m"], r["success"]) for x, r in series[key]
