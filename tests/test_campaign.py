@@ -580,3 +580,16 @@ def test_existing_cluster_by_address(spec_file, two_workers, tmp_path):
         assert f"Dask scheduler {cluster.scheduler_address}: 2 workers" in " ".join(r.output.split())
         assert len(cluster.workers) == 2                 # the campaign leaves the cluster running
     assert table(tmp_path / "remote" / DB_NAME) == table(two_workers)
+
+
+def test_resume_warns_about_another_package_version(spec_file, two_workers, tmp_path):
+    out = tmp_path / "old"
+    out.mkdir()
+    (out / DB_NAME).write_bytes(two_workers.read_bytes())
+    con = sqlite3.connect(out / DB_NAME)
+    con.execute("UPDATE meta SET value = '0.0.1' WHERE key = 'package_version'")
+    con.commit()
+    con.close()
+    r = invoke("campaign", spec_file, "--out", out, "--resume", "--no-figures")
+    assert r.exit_code == 0, r.output
+    assert "started with auvguide 0.0.1" in " ".join(r.stderr.split())

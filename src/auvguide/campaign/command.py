@@ -13,6 +13,7 @@ import numpy as np
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 from rich.table import Table
 
+from .. import __version__
 from ..batch import variant
 from ..core.status import FINISHED, MESSAGES, NON_FINITE, PITCH_SINGULAR, TIME_LIMIT
 from ..datafile import validate
@@ -53,7 +54,11 @@ def campaign_main(spec, out_dir=None, runs=None, scheduler=None, workers=None, r
         raise InputError("--workers", "", "sets the size of the embedded local cluster; "
                                           "with --scheduler the cluster's own workers are used")
     folder = Path(out_dir) if out_dir is not None else Path("results") / campaign.name
-    check_target(campaign, folder, resume)  # before anything is created or started
+    meta = check_target(campaign, folder, resume)  # before anything is created or started
+    if meta is not None and meta.get("package_version") != __version__:
+        err.print(f"[yellow]warning[/]: {db_path(folder)} was started with auvguide {meta.get('package_version')}, "
+                  f"this is {__version__}: if the simulation changed in between, old and new rows differ",
+                  highlight=False, soft_wrap=True)
     params = ", ".join(campaign.spec.parameters) or "none"
     out.print(f"campaign [bold]{campaign.name}[/]: {campaign.runs} runs of {campaign.base.name}, "
               f"seed {campaign.spec.seed}; drawn: {params}", highlight=False, soft_wrap=True)
