@@ -6,6 +6,7 @@ Units are fixed per parameter (no conversion is done; a wrong unit is an error).
 """
 
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from pathlib import Path
 from typing import Annotated, Optional, Union
 
@@ -212,15 +213,31 @@ class Vehicle:
 
 
 def load_vehicle(name_or_path):
-    """Load a built-in vehicle by name (``paper``) or a vehicle YAML file by path."""
+    """Load a built-in vehicle by name (``paper``) or a vehicle YAML file by path.
+
+    A file is parsed and validated once per version of it (path, size, modification
+    time); its arrays are read-only, so the cached Vehicle cannot be changed by a caller."""
     if isinstance(name_or_path, Vehicle):
         return name_or_path
     path = resolve_builtin(name_or_path, FOLDER, "vehicle")
+    try:
+        stat = path.stat()
+    except OSError:
+        return _load_file(str(path), None, None)  # read_yaml reports the problem
+    return _load_file(str(path), stat.st_mtime_ns, stat.st_size)
+
+
+@lru_cache(maxsize=64)
+def _load_file(path, mtime_ns, size):
+    """The Vehicle in the file at path (mtime_ns and size key the cache)."""
     data = validate(VehicleFile, read_yaml(path), path)
     p = data.parameters
     v = {name: _as_array(name, getattr(p, name).value, SPEC[name][1])
          for name in SPEC if getattr(p, name) is not None}
     _check_physics(path, v)
+    for value in v.values():
+        if isinstance(value, np.ndarray):
+            value.flags.writeable = False
     get = lambda name, default=None: v.get(name, default)
     return Vehicle(
         name=data.name, description=data.description, path=str(path),
