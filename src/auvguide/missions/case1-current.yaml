@@ -30,8 +30,9 @@ gains:
   # K_d = 3 w = 1.5 (omega_n = sqrt(3) w = 0.866, zeta = sqrt(3)/2), K_p = 3 w^2 = 0.75,
   # K_i = w^3 = 0.125 1/s^3. Attitude: PD at 1.0 rad/s, critically damped, with a small K_i.
   # The integral of each error is bounded at 10 m s (rad s) and reset at each waypoint.
-  # Pure PD at the smooth mode's 0.5 rad/s misses waypoint 2 of Case 1 under this current
-  # (it settles 0.17 m off): the steady current force needs integral action (or much higher gains).
+  # Without the integral term (same K_p, K_d) Case 1 under this current never gets closer
+  # than 0.29 m to waypoint 2, and the smooth mode's PD at 0.5 rad/s than 0.17 m: the
+  # steady current force needs integral action (or much stiffer gains).
   natural_frequency_rad_s: [0.8660254038, 0.8660254038, 0.8660254038, 1.0, 1.0, 1.0]
   damping_ratio: [0.8660254038, 0.8660254038, 0.8660254038, 1.0, 1.0, 1.0]
   integral_gain: [0.125, 0.125, 0.125, 0.1, 0.1, 0.1]
