@@ -35,7 +35,7 @@ def run_kernel(model, x0, tau, dt, n_steps, record_every=1, v_c_n=(0.0, 0.0, 0.0
     tau = np.asarray(tau, dtype=float)
     if tau.shape == (6,):
         tau = np.broadcast_to(tau, (1, 3, 6)).copy()
-    n_rec = n_steps // record_every + 1
+    n_rec = n_steps // record_every + 2  # every k-th state and the last
     t = np.empty(n_rec)
     x = np.empty((n_rec, 12))
     status, steps, n = run_open_loop(model, np.asarray(x0, dtype=float), tau,

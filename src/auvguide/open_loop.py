@@ -68,8 +68,10 @@ def simulate_open_loop(vehicle, x0, tau, t_final, dt, current_ned=(0.0, 0.0, 0.0
     if not (dt > 0 and t_final > 0 and np.isfinite(dt) and np.isfinite(t_final)):
         raise InputError("dt", "", f"dt and t_final must be positive, got dt={dt}, t_final={t_final}")
     n_steps = int(round(t_final / dt))
+    if abs(n_steps * dt - t_final) > 1e-9 * t_final:
+        raise InputError("t_final", "", f"must be a whole number of steps dt = {dt}, got {t_final}")
     stages = _tau_stages(tau, n_steps, dt)
-    n_rec = n_steps // record_every + 1
+    n_rec = n_steps // record_every + 2
     t_out = np.empty(n_rec)
     x_out = np.empty((n_rec, 12))
     status, _, n = run_open_loop(vehicle.model(), x0, stages, np.asarray(current_ned, dtype=float),
