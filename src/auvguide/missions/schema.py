@@ -2,7 +2,7 @@
 
 from typing import Annotated, Literal, Optional
 
-from pydantic import BaseModel, ConfigDict, Field, FiniteFloat, PositiveInt, model_validator
+from pydantic import BaseModel, ConfigDict, Field, FiniteFloat, PositiveInt, field_validator, model_validator
 
 Vec3 = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
 Vec6 = tuple[FiniteFloat, FiniteFloat, FiniteFloat, FiniteFloat, FiniteFloat, FiniteFloat]
@@ -60,24 +60,34 @@ class Gains(Strict):
     integral_gain: tuple[FiniteFloat, ...] = (0.0,) * 6
     integral_limit: tuple[PositiveFloat, ...] = (1.0e9,) * 6
 
+    @field_validator("alpha")
+    @classmethod
+    def _twelve(cls, v):
+        if v is not None and len(v) != 12:
+            raise ValueError(f"needs 12 values (alpha_1..alpha_12), got {len(v)}")
+        return v
+
+    @field_validator("natural_frequency_rad_s", "damping_ratio", "integral_gain", "integral_limit")
+    @classmethod
+    def _six(cls, v):
+        if v is not None and len(v) != 6:
+            raise ValueError(f"needs 6 values (x, y, z, phi, theta, psi), got {len(v)}")
+        return v
+
+    @field_validator("integral_gain")
+    @classmethod
+    def _non_negative(cls, v):
+        if min(v) < 0:
+            raise ValueError("must not be negative")
+        return v
+
     @model_validator(mode="after")
     def _one_form(self):
         if self.alpha is not None:
             if self.natural_frequency_rad_s is not None or self.damping_ratio is not None:
                 raise ValueError("give either alpha or natural_frequency_rad_s + damping_ratio, not both")
-            if len(self.alpha) != 12:
-                raise ValueError(f"alpha needs 12 values (alpha_1..alpha_12), got {len(self.alpha)}")
         elif self.natural_frequency_rad_s is None or self.damping_ratio is None:
             raise ValueError("give alpha, or both natural_frequency_rad_s and damping_ratio")
-        else:
-            for name in ("natural_frequency_rad_s", "damping_ratio"):
-                if len(getattr(self, name)) != 6:
-                    raise ValueError(f"{name} needs 6 values (x, y, z, phi, theta, psi)")
-        for name in ("integral_gain", "integral_limit"):
-            if len(getattr(self, name)) != 6:
-                raise ValueError(f"{name} needs 6 values (x, y, z, phi, theta, psi)")
-        if min(self.integral_gain) < 0:
-            raise ValueError("integral_gain must not be negative")
         return self
 
 
