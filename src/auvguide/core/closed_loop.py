@@ -22,7 +22,7 @@ from .current import GAUSS_MARKOV, advance_current, current_velocity_into, init_
 from .guidance import SMOOTH, init_reference, leg_arrived, start_leg, update_reference, REF_STATE_SIZE
 from .kinematics import attitude_trig_into, eta_dot_into, pitch_is_singular, rotation_from_trig
 from .law import computed_torque_into, pd_acceleration_into, tracking_error_into
-from .plant import plant_derivative, rk4_step
+from .plant import all_finite, plant_derivative, rk4_step
 from .status import FINISHED, NON_FINITE, PITCH_SINGULAR, TIME_LIMIT
 
 LoopSettings = np.dtype([
@@ -206,11 +206,7 @@ def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0
             norm += tau[i] * tau[i]
             out.saturated_steps[i] += sat[i]
         out.totals[0] += np.sqrt(norm) * dt
-        finite = True
-        for i in range(12):
-            if not np.isfinite(x_next[i]):
-                finite = False
-        if not finite:
+        if not all_finite(x_next):
             status = NON_FINITE
             break
         x[:] = x_next

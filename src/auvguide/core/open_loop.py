@@ -4,7 +4,7 @@ import numpy as np
 from .jit import kernel
 
 from .kinematics import pitch_is_singular
-from .plant import rk4_step
+from .plant import all_finite, rk4_step
 from .status import FINISHED, NON_FINITE, PITCH_SINGULAR
 
 
@@ -35,11 +35,7 @@ def run_open_loop(model, x0, tau_stages, v_c_n, dt, n_steps, record_every, t_out
             status = PITCH_SINGULAR
             break
         rk4_step(model, x, tau_stages[0 if constant else k], v_c_n, dt, ws, x_next)
-        finite = True
-        for i in range(12):
-            if not np.isfinite(x_next[i]):
-                finite = False
-        if not finite:
+        if not all_finite(x_next):
             status = NON_FINITE
             break
         x[:] = x_next

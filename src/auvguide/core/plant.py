@@ -77,3 +77,12 @@ def rk4_step(model, x, tau_stages, v_c_n, dt, ws, x_next):
     plant_derivative(model, xs, tau_stages[2], v_c_n, ws, k4)
     for i in range(12):
         x_next[i] = x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+
+
+@kernel()
+def all_finite(x):
+    """True when no component of x is NaN or infinite."""
+    for i in range(x.shape[0]):
+        if not np.isfinite(x[i]):
+            return False
+    return True
