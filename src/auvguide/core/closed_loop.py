@@ -174,7 +174,7 @@ def run_closed_loop(plant, ctrl, gains, guide, waypoints, current, rng, loop, x0
         if k % loop.control_every == 0:
             update_reference(guide, ref, x[:3], target, t, dt_c, eta_d, eta_d_dot, eta_d_ddot)
             _law(ctrl, gains, loop, x, eta_d, eta_d_dot, eta_d_ddot, integral, v_c, wsc, sat, tau)
-            tracking_error_into(x[:6], eta_d, e)
+            e[:] = wsc.e  # the error the law just used
             out.totals[2] = max(out.totals[2], np.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]))
             for i in range(6):
                 integral[i] = min(max(integral[i] + e[i] * dt_c, -gains.integral_limit[i]),
