@@ -10,6 +10,12 @@ remus100.py, gives the first-order lags of fins and propeller). ``fins_step`` in
 the rate-limited ramp until |c - a| = R T, then the exponential approach
 c - (c - a) exp(-t / T). T = 0 means no lag (only the rate limit, if any);
 R = inf means no rate limit.
+
+Timing, as for the thrusters (``thrusters.py``): over the step [t, t + dt] a lagged channel
+(T > 0) gives the plant the exact mean of a(s) over the step (``_lag_mean``), and the record
+holds a(t), the state at the step's start. A channel without lag (T = 0) is a discrete rate
+limiter: its output, a(t) moved towards c by at most R dt, is held over the step and recorded
+at t (MSS SIMremus100.m's convention, which the REMUS benchmark follows).
 """
 
 import numpy as np
@@ -76,6 +82,26 @@ def _lag_rate_limited(a, c, T, rate, dt):
     return c - e * np.exp(-dt / T)
 
 
+@kernel(inline="always")
+def _lag_mean(a, c, T, rate, dt):
+    """The mean of a(s) over [0, dt] for a_dot = sat((c - a) / T, -rate, rate), a(0) = a, c held,
+    T > 0 (the integral of the exact solution of ``_lag_rate_limited``, divided by dt)."""
+    e = c - a
+    if e == 0.0:
+        return a
+    sign = 1.0 if e > 0.0 else -1.0
+    ramp = abs(e) - rate * T
+    if ramp > 0.0:
+        t_ramp = ramp / rate
+        if dt <= t_ramp:
+            return a + 0.5 * sign * rate * dt
+        tail = dt - t_ramp  # the exponential approach from c - sign rate T
+        integral = a * t_ramp + 0.5 * sign * rate * t_ramp * t_ramp + c * tail
+        integral += sign * rate * T * T * np.expm1(-tail / T)
+        return integral / dt
+    return c + e * (T / dt) * np.expm1(-dt / T)
+
+
 @kernel()
 def fins_step(a, astate, u_cmd, dt, u_actual):
     """u_actual = actuator state after dt from astate under the held command u_cmd.
@@ -91,16 +117,24 @@ def fins_step(a, astate, u_cmd, dt, u_actual):
 
 @kernel(inline="always")
 def fins_actuator_step(a, astate, u_cmd, dt, out, out_sat, sat, u):
-    """The stage's calling shape: out = [commands, actual values]; the plant receives the actual
-    [delta_r, delta_s, n] (u[3:6] = 0)."""
+    """The stage's calling shape: out = [commands, actual values at t] (a lagged channel's state
+    at the step's start; a channel without lag: its output over the step); the plant receives
+    [delta_r, delta_s, n] over the step (the lag's exact mean, or the held output) and u[3:6] = 0.
+    astate advances from t to t + dt."""
     state = astate.values
-    fins_step(a, state, u_cmd, dt, state)
     for i in range(3):
         out[i] = u_cmd[i]
-        out[3 + i] = state[i]
-        u[i] = state[i]
+        out[3 + i] = min(max(state[i], a.lo[i]), a.hi[i])  # a(t)
+    fins_step(a, state, u_cmd, dt, state)
+    for i in range(3):
+        if a.T[i] > 0.0:
+            c = min(max(u_cmd[i], a.lo[i]), a.hi[i])
+            u[i] = _lag_mean(out[3 + i], c, a.T[i], a.rate_max[i], dt)
+        else:
+            out[3 + i] = state[i]
+            u[i] = state[i]
         u[3 + i] = 0.0
-        out_sat[i] = 1 if (state[i] <= a.lo[i] + 1e-12 or state[i] >= a.hi[i] - 1e-12) else 0
+        out_sat[i] = 1 if (out[3 + i] <= a.lo[i] + 1e-12 or out[3 + i] >= a.hi[i] - 1e-12) else 0
     return 0.0
 
 
