@@ -52,11 +52,19 @@ class OneLineErrors(TyperGroup):
             err.print("[bold red]interrupted[/]; nothing more was written", highlight=False)
         if not standalone_mode:
             return code
-        if code == INTERRUPTED:  # the command is over: a further Ctrl-C cannot cut the exit short
+        if code == INTERRUPTED:
+            # The command is over: what it stored is committed and closed and its cluster is
+            # down. A further Ctrl-C cannot cut the exit short, and the interpreter's teardown
+            # (seconds of Dask's and numba's exit handlers, which have nothing left to do) is
+            # skipped, so the prompt returns as soon as the closing line is printed.
+            import os
             import signal
 
             for sig in (signal.SIGINT, signal.SIGTERM):
                 signal.signal(sig, signal.SIG_IGN)
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os._exit(code)
         sys.exit(code or 0)
 
 
