@@ -11,6 +11,11 @@ sees them (the CSV's ``waypoint`` column, :meth:`Result.waypoints_table`,
     r.to_dataframe()          # pandas, indexed by t_s, the CSV's columns
     r.waypoints_table()       # one row per waypoint, 1-based
     r.save("out/"); auvguide.load_result("out/")   # the same Result back
+    r.to_dataframe(angles="deg")                   # angles and rates in degrees
+
+A Result from ``run_batch(..., record=False)`` holds the summary and the metrics but no time
+series: every method that needs the series raises one :class:`~auvguide.errors.InputError`
+line saying so (and how to keep them: ``record=True`` or ``record="every N"``).
 """
 
 import json
@@ -21,7 +26,8 @@ import numpy as np
 
 from ._version import __version__
 from .core import metrics
-from .core.status import FINISHED
+from .core.status import FINISHED, TIME_LIMIT
+from .errors import InputError
 from .io import atomic_file
 
 AXES = ("x", "y", "z", "phi", "theta", "psi")
@@ -99,6 +105,26 @@ class Result:
         return np.isfinite(self.hit_time)
 
     @property
+    def status_label(self):
+        """The status as a sentence (``message``); ``status`` is its code (core/status.py)."""
+        return self.message
+
+    @property
+    def has_series(self):
+        """True when the run kept its time series (False: ``run_batch(..., record=False)``)."""
+        return len(self.t) > 0
+
+    def require_series(self, what):
+        """Raise one InputError line when the run kept no time series; what: the method asked for."""
+        if not self.has_series:
+            raise InputError(
+                f"run '{self.mission}'",
+                what,
+                "this result holds no time series (run_batch keeps summaries only by default): "
+                'run the batch with record=True or record="every N", or the mission with simulate()',
+            )
+
+    @property
     def all_hit(self):
         return bool(np.all(self.hit))
 
@@ -125,6 +151,34 @@ class Result:
         missed = self.missed()
         return missed[0] if missed else None
 
+    def diagnosis(self):
+        """Why a run that stopped at its time limit stalled short of a waypoint, in one line (None:
+        it did not): the steady offset it held, the predicted cause (a constant force the law does
+        not model: the current, a model error) and the remedy (integral action)."""
+        offset = self.run_metrics.get("steady_offset_m")
+        k = self.stuck_on
+        if self.status != TIME_LIMIT or k is None or offset is None or not np.isfinite(offset):
+            return None
+        if not offset > self.hit_radius_m:
+            return None
+        gains = self.settings.get("gains") or {}
+        integral = np.asarray(gains.get("integral_gain") or [0.0] * 3, dtype=float)[:3]
+        line = (
+            f"stalled at waypoint {k}: a steady offset of {offset:.2f} m against the "
+            f"{self.hit_radius_m:g} m acceptance radius"
+        )
+        force = "a constant force the law does not model"
+        if self.current_model != "none":
+            force += f" (the {self.current_model} current's drag)"
+        else:
+            force += " (a model error: the controller's weight, buoyancy or damping)"
+        line += f"; predicted cause: {force} holds the vehicle off"
+        if not np.any(integral > 0):
+            return line + "; remedy: integral action (gains.integral_gain > 0, with gains.integral_limit)"
+        if np.any(self.integral_saturated_fraction[:3] > 0.01):
+            return line + "; the error integral is at its limit: raise gains.integral_limit"
+        return line + "; integral action is on but slow: raise gains.integral_gain or simulation.time_limit_s"
+
     @property
     def metrics(self):
         """Every run metric of core.metrics.RUN, name -> value (None where it does not apply)."""
@@ -136,21 +190,34 @@ class Result:
         """The run's scalar outcomes (one row of a batch or campaign table): status and every run metric."""
         return {
             "mission": self.mission,
-            "status": self.message,
+            "status": self.status,
+            "status_label": self.message,
             "success": self.ok,
             "waypoints_hit": int(self.hit.sum()),
             "waypoints": len(self.waypoints),
             "final_time_s": self.final_time,
             **self.metrics,
+            "diagnosis": self.diagnosis(),
         }
 
-    def to_dataframe(self):
-        """The time series as a pandas DataFrame: index ``t_s``, the CSV's columns (units in names)."""
+    def to_dataframe(self, angles="rad"):
+        """The time series as a pandas DataFrame: index ``t_s``, the CSV's columns (units in names).
+
+        Parameters
+        ----------
+        angles : {"rad", "deg"}
+            "deg": every angle (``*_rad``) and angular rate (``*_rad_s``) column in degrees,
+            renamed ``*_deg`` and ``*_deg_s``.
+        """
         import pandas as pd
 
+        if angles not in ("rad", "deg"):
+            raise InputError("to_dataframe", "angles", f"'rad' or 'deg', got {angles!r}")
+        self.require_series("to_dataframe")
         table = self.table()
         frame = pd.DataFrame(table[:, 1:], columns=self.columns[1:], index=pd.Index(table[:, 0], name="t_s"))
-        return frame.astype({"waypoint": np.int64})
+        frame = frame.astype({"waypoint": np.int64})
+        return in_degrees(frame) if angles == "deg" else frame
 
     def waypoints_table(self):
         """One row per waypoint, indexed by its 1-based number: position, hit, hit time, closest approach."""
@@ -173,6 +240,7 @@ class Result:
         """The figure set as matplotlib Figures by name (a notebook shows them); see auvguide.plots."""
         from .plots import run_figures
 
+        self.require_series("plot")
         return run_figures(self, paper_frame=paper_frame, names=names)
 
     def summary(self):
@@ -201,6 +269,7 @@ class Result:
             ],
             "all_hit": self.all_hit,
             "stuck_on_waypoint": self.stuck_on,
+            "diagnosis": self.diagnosis(),
             **self.metrics,
             "metric_units": {m.name: m.unit for m in metrics.RUN},
             "saturated_fraction": dict(zip(TAU_COLUMNS, map(float, self.saturated_fraction))),
@@ -218,6 +287,7 @@ class Result:
 
     def table(self):
         """Columns of the CSV as one (n, len(self.columns)) array."""
+        self.require_series("table")
         return np.column_stack(
             [
                 self.t,
@@ -237,6 +307,7 @@ class Result:
         """Write the run as MCAP (profile "foxglove" or "ros2"; docs/interop.md); the file's Path."""
         from .interop.mcap_export import write_mcap
 
+        self.require_series("to_mcap")
         return write_mcap(self, path, profile)
 
     def save(self, folder):
@@ -247,6 +318,7 @@ class Result:
         folder : str or Path
             The run folder.
         """
+        self.require_series("save")  # before anything is created
         folder = Path(folder)
         folder.mkdir(parents=True, exist_ok=True)
         with atomic_file(folder / "timeseries.csv", "w") as f:
@@ -254,6 +326,24 @@ class Result:
         with atomic_file(folder / "summary.json", "w") as f:
             json.dump(_finite_or_null(self.summary()), f, indent=2, allow_nan=False)
         return folder
+
+
+def _angle_name(name):
+    """The degree column's name of an angle or angular-rate column (None: not one)."""
+    if name.endswith("_rad"):
+        return name[: -len("_rad")] + "_deg"
+    if name.endswith("_rad_s"):
+        return name[: -len("_rad_s")] + "_deg_s"
+    return None
+
+
+def in_degrees(frame):
+    """frame with every ``*_rad`` / ``*_rad_s`` column in degrees, renamed ``*_deg`` / ``*_deg_s``."""
+    renamed = {c: _angle_name(c) for c in frame.columns if isinstance(c, str) and _angle_name(c)}
+    frame = frame.copy()
+    for column in renamed:
+        frame[column] = np.rad2deg(frame[column].to_numpy())
+    return frame.rename(columns=renamed)
 
 
 def _finite_or_null(value):

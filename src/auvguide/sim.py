@@ -14,7 +14,7 @@ from .core import metrics
 from .core.actuators import CHANNELS_MAX, channels, limits
 from .core.jit import CACHE_DIR
 from .core.loop import continuous_input, make_loop_state, plant_attitude, run_closed_loop, run_closed_loop_uncached
-from .core.metrics import Outcome
+from .core.metrics import make_outcome
 from .core.recording import empty_record
 from .core.records import replace_record
 from .core.status import MESSAGES
@@ -28,15 +28,7 @@ def allocate(mission, record=True):
     loop = mission.loop
     n_rec = loop.n_steps_max // loop.record_every + 2 if record else 0  # + the final state
     n_wp = len(mission.waypoints)
-    out = Outcome(
-        np.full(n_wp, np.nan),
-        np.full(n_wp, np.inf),
-        np.zeros(12, np.int64),
-        np.zeros(CHANNELS_MAX, np.int64),
-        np.zeros(metrics.N_RUN),
-        np.zeros((n_wp, metrics.N_LEG)),
-        np.zeros(1, np.int64),
-    )
+    out = make_outcome(n_wp, CHANNELS_MAX)
     return empty_record(n_rec, len(mission.actuator_columns), len(mission.guidance_columns)), out
 
 
@@ -157,9 +149,7 @@ def simulate(mission, progress=None, notice=_stderr):
 
 def make_result(mission, status, steps, n, rec, out, wall_time=0.0):
     """Result from the kernel's outputs (the first n recorded samples)."""
-    run_metrics, leg_metrics = metrics.finalize(out.run, out.legs)
-    if mission.follows_path:  # the pose task's tracking error does not apply
-        run_metrics["max_tracking_error_m"] = None
+    run_metrics, leg_metrics = metrics.finalize(out, pose_task=not mission.follows_path)
     names = channels(mission.stages.actuators)
     return Result(
         mission=mission.name,

@@ -146,7 +146,7 @@ def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaterni
         if k % loop.control_every == 0:
             guidance_reference(s.guidance, gstate, waypoints, x, t, dt_c, active, ref)
             control_step(s.control, s.controller_model, cstate, x, ref, v_c, dt_c, wsc, e, tau_cmd, sat)
-            metrics_control_sample(s.metrics, out, e, dt)
+            metrics_control_sample(s.metrics, out, e, ref, waypoints, active, t, dt)
         allocation_error = actuator_step(s.actuators, astate, tau_cmd, dt, ls.actuator_out, ls.actuator_sat, sat, tau)
         recorded = loop.record_every > 0 and k % loop.record_every == 0
         if recorded:

@@ -20,7 +20,7 @@ from ..core.dynamics import PLANTS
 from ..core.environment import CURRENTS
 from ..core.guidance import MODES
 from ..core.loop import LoopSettings, Stages
-from ..core.metrics import MetricSettings
+from ..core.metrics import MetricSettings, settling_time
 from ..core.records import make_record, replace_record
 from ..errors import InputError
 from ..vehicles.kinds import VEHICLE_KINDS
@@ -233,6 +233,10 @@ def build_stages(spec, vehicle, controller, waypoints, path) -> Stages:
         waypoints=waypoints,
         actuators=chosen.actuators.build(spec, context),
         environment=chosen.current.build(spec, context),
-        metrics=make_record(MetricSettings, pose_task=chosen.mode.trait("task") == "pose"),
+        metrics=make_record(
+            MetricSettings,
+            pose_task=chosen.mode.trait("task") == "pose",
+            settle_time=settling_time(spec.gains.natural_frequency_rad_s, spec.gains.damping_ratio),
+        ),
         loop=loop_record(spec, path),
     )
