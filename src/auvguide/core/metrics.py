@@ -15,8 +15,9 @@ control sample, ``metrics_step`` after each plant step; ``MetricSettings`` tells
 
 Accumulation kinds: SUM (integral of the value over time), MAX, RMS (root mean square over
 the time it accumulated), MEAN (time average; ``steady_offset_m`` over the settled
-samples of the last leg, ``Outcome.arrival``), QUANTILE (a quantile of the time distribution of a value, from a histogram the kernel
-fills: ``HISTOGRAM_BINS``), RESULT (computed from the result after the run, not by the kernel).
+samples of the last leg, ``Outcome.arrival``), QUANTILE (a quantile of the time
+distribution of a value, from a histogram the kernel fills: ``HISTOGRAM_BINS``), RESULT
+(computed from the result after the run, not by the kernel).
 """
 
 from collections import namedtuple
