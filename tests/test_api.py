@@ -81,7 +81,7 @@ def test_missions_are_immutable():
 def test_with_changes_returns_a_new_validated_mission():
     m = ag.Mission.builtin("case1-smooth")  # a mode in which the cruise speed counts
     before = m.to_dict()
-    c = m.with_changes({"reference.cruise_speed_m_s": 2.0, "gains.natural_frequency_rad_s[0]": 0.6}, name="tuned")
+    c = m.with_changes({"reference.cruise_speed_m_s": 2.0, "gains.natural_frequency_rad_s[1]": 0.6}, name="tuned")
     assert m.to_dict() == before  # the original is untouched
     assert c.name == "tuned" and c.spec.reference.cruise_speed_m_s == 2.0
     w = np.array(before["gains"]["natural_frequency_rad_s"])
@@ -93,7 +93,7 @@ def test_with_changes_returns_a_new_validated_mission():
     assert (
         c.spec
         == m.with_changes(
-            {"reference.cruise_speed_m_s": 2.0, "gains.natural_frequency_rad_s.0": 0.6}, name="tuned"
+            {"reference.cruise_speed_m_s": 2.0, "gains.natural_frequency_rad_s.1": 0.6}, name="tuned"
         ).spec
     )
 
@@ -102,13 +102,13 @@ def test_with_changes_on_a_component_equals_the_campaigns_override(tmp_path):
     path = tmp_path / "c.yaml"
     path.write_text(
         "name: one-component\nmission: case1\nruns: 1\nseed: 1\n"
-        "overrides:\n  gains.natural_frequency_rad_s.0: 0.6\n  initial_state.attitude_deg.2: 10.0\n"
+        "overrides:\n  gains.natural_frequency_rad_s.1: 0.6\n  initial_state.attitude_deg.3: 10.0\n"
     )
     from auvguide.campaign import load_campaign
 
     campaign = load_campaign(path)
     mine = ag.Mission.builtin("case1").with_changes(
-        {"gains.natural_frequency_rad_s[0]": 0.6, "initial_state.attitude_deg[2]": 10.0}
+        {"gains.natural_frequency_rad_s[1]": 0.6, "initial_state.attitude_deg[3]": 10.0}
     )
     assert_same_mission(mine, campaign.base)
 
@@ -116,7 +116,8 @@ def test_with_changes_on_a_component_equals_the_campaigns_override(tmp_path):
 @pytest.mark.parametrize(
     "changes, field, problem",
     [
-        ({"gains.natural_frequency_rad_s[6]": 1.0}, "gains.natural_frequency_rad_s[6]", "out of range"),
+        ({"gains.natural_frequency_rad_s[7]": 1.0}, "gains.natural_frequency_rad_s[7]", "out of range"),
+        ({"gains.natural_frequency_rad_s[0]": 1.0}, "gains.natural_frequency_rad_s[0]", "numbered from 1"),
         ({"gains.nope": 1.0}, "gains.nope", "not a field"),
         ({"reference.cruise_speed_m_s": -1.0}, "reference.cruise_speed_m_s", "greater than 0"),
         ({"waypoints_m": []}, "waypoints_m", "at least 1"),
@@ -198,12 +199,12 @@ def test_load_result_of_a_folder_that_is_not_a_run(tmp_path):
 def test_batch_table_has_one_row_per_run():
     base = ag.Mission.builtin("case1").with_changes({"waypoints_m": [[0, 0, 0], [10, 10, -5]]})
     omegas = [0.1, 0.2, 0.4]
-    runs = ag.run_batch(base.with_changes({"gains.natural_frequency_rad_s[0]": w}) for w in omegas)
-    df = runs.to_dataframe(fields=["gains.natural_frequency_rad_s[0]", "reference.mode"])
+    runs = ag.run_batch(base.with_changes({"gains.natural_frequency_rad_s[1]": w}) for w in omegas)
+    df = runs.to_dataframe(fields=["gains.natural_frequency_rad_s[1]", "reference.mode"])
     assert len(df) == 3 and df.index.name == "run"
-    assert df["gains.natural_frequency_rad_s[0]"].tolist() == omegas
+    assert df["gains.natural_frequency_rad_s[1]"].tolist() == omegas
     assert (df["reference.mode"] == "paper").all()
-    for k, r in enumerate(runs):
+    for k, r in enumerate(runs, start=1):  # runs are numbered from 1, as waypoints
         assert df.loc[k, "max_tracking_error_m"] == r.metrics["max_tracking_error_m"]
         assert df.loc[k, "waypoints_hit"] == int(r.hit.sum())
         assert df.loc[k, "success"] == r.ok

@@ -199,7 +199,7 @@ for ident, points in (
     RAGGED += vehicle_cases(
         f"ragged-thrust-curve-{ident}",
         at(BLUEROV, "thrusters.0.thrust_curve", curve(points)),
-        "thrusters[0].thrust_curve.points",
+        "thrusters[1].thrust_curve.points",
         BLUEROV_MISSION,
     )
 for ident, weights in (("rows", [[1, 2], [1]] + [1] * 6), ("nested", [[1]] * 7 + [[1, 1]])):
@@ -247,7 +247,7 @@ MARKUP = [
         "markup-thruster-name-bad-limit",
         {"vehicle.yaml": dump(at(at(BLUEROV, "thrusters.0.name", "[/]"), "thrusters.0.forward_limit.value", -1))},
         ["vehicles", "vehicle.yaml"],
-        "thrusters[0].forward_limit",
+        "thrusters[1].forward_limit",
     ),
     Case(
         "markup-comparison-entry",
@@ -336,19 +336,19 @@ RUN_FOLDERS = [
     run_folder_case("summary-no-waypoints", summary_change(_set("waypoints", _DELETE)), "waypoints"),
     run_folder_case("summary-waypoints-text", summary_change(_set("waypoints", "x")), "waypoints"),
     run_folder_case("summary-waypoints-empty", summary_change(_set("waypoints", [])), "waypoints"),
-    run_folder_case("summary-waypoint-not-object", summary_change(_set("waypoints.0", 3)), "waypoints.0"),
+    run_folder_case("summary-waypoint-not-object", summary_change(_set("waypoints.0", 3)), "waypoints[1]"),
     run_folder_case(
-        "summary-position-two", summary_change(_set("waypoints.0.position_ned", [1, 2])), "waypoints.0.position_ned"
+        "summary-position-two", summary_change(_set("waypoints.0.position_ned", [1, 2])), "waypoints[1].position_ned"
     ),
     run_folder_case(
         "summary-position-text",
         summary_change(_set("waypoints.1.position_ned.2", "deep")),
-        "waypoints.1.position_ned.2",
+        "waypoints[2].position_ned[3]",
     ),
     run_folder_case(
-        "summary-hit-time-text", summary_change(_set("waypoints.0.hit_time_s", "soon")), "waypoints.0.hit_time_s"
+        "summary-hit-time-text", summary_change(_set("waypoints.0.hit_time_s", "soon")), "waypoints[1].hit_time_s"
     ),
-    run_folder_case("summary-no-leg", summary_change(_set("waypoints.0.leg", _DELETE)), "waypoints.0.leg"),
+    run_folder_case("summary-no-leg", summary_change(_set("waypoints.0.leg", _DELETE)), "waypoints[1].leg"),
     run_folder_case("summary-steps-text", summary_change(_set("steps", "100")), "steps"),
     run_folder_case("summary-steps-negative", summary_change(_set("steps", -3)), "steps"),
     run_folder_case("summary-mission-number", summary_change(_set("mission", 5)), "mission"),

@@ -43,7 +43,7 @@ PARAMETERS = {
     "current.speed_m_s.mean": {"normal": {"mean": 0.4, "std": 0.05, "min": 0.3, "max": 0.5}},
     "current.direction_deg.mean": {"normal": {"mean": 45.0, "std": 10.0}},
     "initial_state.position_m": {"normal": {"mean": 0.0, "std": [0.2, 0.2, 0.05]}, "apply": "offset"},
-    "initial_state.attitude_deg.2": {"uniform": [-10.0, 10.0]},
+    "initial_state.attitude_deg.3": {"uniform": [-10.0, 10.0]},
     "gains.natural_frequency_rad_s": {"uniform": [0.9, 1.1], "apply": "scale"},
     "reference.cruise_speed_m_s": {"grid": [1.0, 1.5]},
     # about 1 run in 10 gets too little time and fails: the report must count failures
@@ -204,7 +204,7 @@ def test_distributions(campaign):
         )
         # a component: only psi changes
         att = d.overrides["initial_state.attitude_deg"]
-        assert att[:2] == [0.0, 0.0] and att[2] == d.samples["initial_state.attitude_deg.2"]
+        assert att[:2] == [0.0, 0.0] and att[2] == d.samples["initial_state.attitude_deg.3"]
         # scale: the whole gain vector by one factor
         f = d.samples["gains.natural_frequency_rad_s"]
         assert d.overrides["gains.natural_frequency_rad_s"] == pytest.approx(
@@ -545,7 +545,7 @@ BAD = [
     (
         "component-out-of-range",
         _set("parameters/initial_state.attitude_deg.3", {"uniform": [0, 1]}),
-        "parameters.initial_state.attitude_deg.3",
+        "parameters.initial_state.attitude_deg.4",
         "out of range",
     ),
     (

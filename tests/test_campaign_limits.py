@@ -125,7 +125,7 @@ def test_grid_point_is_the_product_in_order(tmp_path):
     grids = {
         "reference.cruise_speed_m_s": {"grid": [1.0, 1.5, 2.0]},
         "controller.mass_scale": {"grid": [0.9, 1.1]},
-        "initial_state.attitude_deg.2": {"grid": [0.0, 10.0, 20.0, 30.0]},
+        "initial_state.attitude_deg.3": {"grid": [0.0, 10.0, 20.0, 30.0]},
     }
     spec = load_campaign(write(tmp_path, {**BASE, "parameters": grids})).spec
     expected = list(product(*(g["grid"] for g in grids.values())))
@@ -181,23 +181,23 @@ def test_report_leaves_diverged_runs_out_of_the_statistics():
 
 def test_paths_components_scale_and_offset():
     data = load_mission("case1-current").spec.model_dump(mode="json")
-    assert paths.split("gains.natural_frequency_rad_s[2]") == ("gains.natural_frequency_rad_s", 2)
-    assert paths.split("initial_state.attitude_deg.1") == ("initial_state.attitude_deg", 1)
+    assert paths.split("gains.natural_frequency_rad_s[3]") == ("gains.natural_frequency_rad_s", (2,))
+    assert paths.split("initial_state.attitude_deg.2") == ("initial_state.attitude_deg", (1,))
     assert paths.get(data, "current.speed_m_s.mean") == 0.4
-    assert paths.get(data, "gains.damping_ratio[3]") == 1.0
+    assert paths.get(data, "gains.damping_ratio[4]") == 1.0
     assert paths.scale(data, "gains.natural_frequency_rad_s", 2.0) == pytest.approx(
         [2 * w for w in data["gains"]["natural_frequency_rad_s"]]
     )
     assert paths.offset(data, "initial_state.position_m", [1.0, 2.0, 3.0]) == [1.0, 2.0, 3.0]
     with pytest.raises(InputError, match="2 values for a field of 3"):
         paths.offset(data, "initial_state.position_m", [1.0, 2.0])
-    folded = paths.fold({"initial_state.attitude_deg[2]": 5.0, "initial_state.attitude_deg.0": 1.0}, data)
+    folded = paths.fold({"initial_state.attitude_deg[3]": 5.0, "initial_state.attitude_deg.1": 1.0}, data)
     assert folded == {"initial_state.attitude_deg": [1.0, 0.0, 5.0]}
-    spec = paths.apply(data, {"gains.natural_frequency_rad_s[0]": 2.0, "current.speed_m_s.mean": 0.45}, "test")
+    spec = paths.apply(data, {"gains.natural_frequency_rad_s[1]": 2.0, "current.speed_m_s.mean": 0.45}, "test")
     assert spec.gains.natural_frequency_rad_s[0] == 2.0 and spec.current.speed_m_s.mean == 0.45
     assert paths.get(data, "current.speed_m_s.mean") == 0.4  # the input is untouched
-    assert paths.check("controller.mass") and paths.check("initial_state.attitude_deg[3]")
-    assert paths.check("controller.mass_scale[0]") and paths.check("current.speed_m_s.mean") is None
+    assert paths.check("controller.mass") and paths.check("initial_state.attitude_deg[4]")
+    assert paths.check("controller.mass_scale[1]") and paths.check("current.speed_m_s.mean") is None
     with pytest.raises(InputError, match="simulation.dt_s"):
         paths.apply(data, {"simulation.dt_s": "0.01"}, "test")
 

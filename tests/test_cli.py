@@ -207,7 +207,7 @@ BAD_MISSIONS = [
     ("no-name", _del("name"), "name", "required"),
     ("unknown-vehicle", _set("vehicle", "submarine-x"), "vehicle", "no such vehicle"),
     ("empty-waypoints", _set("waypoints_m", []), "waypoints_m", "at least 1"),
-    ("nan-waypoint", _set("waypoints_m", 2, 1, float("nan")), "waypoints_m.2.1", "finite"),
+    ("nan-waypoint", _set("waypoints_m", 2, 1, float("nan")), "waypoints_m[3][2]", "finite"),
     ("negative-dt", _set("simulation", "dt_s", -0.01), "simulation.dt_s", "greater than 0"),
     ("zero-radius", _set("acceptance_radius_m", 0.0), "acceptance_radius_m", "greater than 0"),
     ("negative-radius", _set("acceptance_radius_m", -0.1), "acceptance_radius_m", "greater than 0"),

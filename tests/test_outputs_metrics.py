@@ -61,7 +61,7 @@ def test_the_settled_error_is_what_the_law_does_not_promise():
     for r in runs:
         assert r.ok and r.metrics["max_tracking_error_m"] == pytest.approx(step, abs=0.1)  # from the hit
         assert r.metrics["max_settled_tracking_error_m"] == pytest.approx(metrics.SETTLED * step, rel=0.05)
-        assert np.isnan(r.metrics["steady_offset_m"])  # every waypoint hit: no leg left to hold
+        assert r.metrics["steady_offset_m"] is None  # every waypoint hit: no leg left to hold
     p50 = [r.metrics["p50_cross_track_m"] for r in runs]
     assert p50[0] < p50[1] < p50[2]
 

@@ -28,11 +28,16 @@ def from_validation_error(source, err):
     first = err.errors()[0]
     parts = list(first["loc"])
     user_key = parts.pop() if first["type"] == "extra_forbidden" and parts else None  # the file's own key
-    loc = [str(p) for p in parts if isinstance(p, int) or not _NOT_A_FIELD.search(str(p))]
+    loc = [p if isinstance(p, int) else str(p) for p in parts if isinstance(p, int) or not _NOT_A_FIELD.search(str(p))]
     loc += [str(user_key)] if user_key is not None else []
-    field = ".".join(loc) or "(top level)"
     problem = first["msg"].removeprefix("Value error, ")
     kind = first["type"]
+    if kind == "missing" and loc and isinstance(loc[-1], int):  # a vector given too few components
+        problem = f"has {loc[-1]} components, needs at least {loc[-1] + 1}"
+        loc = loc[:-1]
+    field = location(loc)
+    if len(loc) > 1 and loc[0] == "waypoints_m" and isinstance(loc[1], int):
+        problem = f"waypoint {loc[1] + 1}: {problem}"
     if kind == "extra_forbidden":
         problem = "unknown field"
     elif kind in ("model_type", "model_attributes_type", "dict_type"):
@@ -41,6 +46,16 @@ def from_validation_error(source, err):
         problem = f"{problem}, got {_brief(first.get('input'))}"
     problem = _TYPE_NAMES.sub("", problem)
     return InputError(source, field, problem)
+
+
+def location(keys):
+    """A field's location as a user types it: sections joined by dots, list positions as their
+    numbers from 1 in brackets (``waypoints_m[2][3]``: waypoint 2's third coordinate), the way
+    the tables number waypoints (docs/guide.md, "Numbering")."""
+    text = ""
+    for key in keys:
+        text += f"[{key + 1}]" if isinstance(key, int) else (f".{key}" if text else str(key))
+    return text or "(top level)"
 
 
 def _brief(value):

@@ -181,10 +181,11 @@ class Result:
 
     @property
     def metrics(self):
-        """Every run metric of core.metrics.RUN, name -> value (None where it does not apply)."""
+        """Every run metric of core.metrics.RUN, name -> value (None where it does not apply or
+        is taken over no time: the null of summary.json)."""
         values = dict(self.run_metrics)
         values["completion_time_s"] = float(self.hit_time[-1]) if self.ok else None
-        return {m.name: values[m.name] for m in metrics.RUN}
+        return {m.name: _finite_or_none(values[m.name]) for m in metrics.RUN}
 
     def row(self):
         """The run's scalar outcomes (one row of a batch or campaign table): status and every run metric."""
@@ -372,6 +373,8 @@ def load_summary(folder):
 
 
 def _finite_or_none(value):
+    if value is None:
+        return None
     value = float(value)
     return value if np.isfinite(value) else None
 

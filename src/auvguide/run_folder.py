@@ -100,14 +100,14 @@ def _summary(path, run_metrics, leg_metrics, fractions):
     if not waypoints:
         raise InputError(path, "waypoints", "empty: a run has at least one waypoint")
     for i, wp in enumerate(waypoints):
-        where = f"waypoints.{i}"
+        where = f"waypoints[{i + 1}]"  # numbered from 1, as summary.json's own "index" (docs/guide.md)
         if not isinstance(wp, dict):
             raise InputError(path, where, f"expected an object, got {_kind(wp)}")
         position = check.field(wp, "position_ned", list, "3 numbers", where=f"{where}.position_ned")
         if len(position) != 3:
             raise InputError(path, f"{where}.position_ned", f"expected 3 numbers, got {len(position)}")
         for k in range(3):
-            check.number(position, k, where=f"{where}.position_ned.{k}")
+            check.number(position, k, where=f"{where}.position_ned[{k + 1}]")
         check.number(wp, "hit_time_s", null=True, where=f"{where}.hit_time_s")
         check.number(wp, "closest_distance_m", null=True, where=f"{where}.closest_distance_m")
         leg = check.mapping(wp, "leg", where=f"{where}.leg")

@@ -14,7 +14,7 @@ A campaign file names a base mission, fixed ``overrides`` applied to every run, 
       controller.mass_scale: {uniform: [0.8, 1.2]}
       current.speed_m_s.mean: {normal: {mean: 0.4, std: 0.05, min: 0.3, max: 0.5}}
       initial_state.position_m: {normal: {mean: 0, std: [1, 1, 0.2]}, apply: offset}
-      initial_state.attitude_deg.2: {uniform: [-10, 10]}      # one component (psi)
+      initial_state.attitude_deg.3: {uniform: [-10, 10]}      # one component (psi, numbered from 1)
       gains.natural_frequency_rad_s: {uniform: [0.9, 1.1], apply: scale}
       reference.cruise_speed_m_s: {grid: [1.0, 1.5]}
 
@@ -263,7 +263,7 @@ def _check_parameters(campaign):
             raise InputError(campaign.path, where, problem)
         head, index = paths.split(key)
         for other, other_index in heads.items():
-            if other == head and (index is None or other_index is None):
+            if other == head and (not index or not other_index):
                 raise InputError(campaign.path, where, f"overlaps another parameter on '{head}'")
             if other.startswith(head + ".") or head.startswith(other + "."):
                 raise InputError(campaign.path, where, f"overlaps another parameter on '{other}'")

@@ -3,7 +3,7 @@
     m = Mission.builtin("case1-smooth")            # or Mission.from_file("my.yaml")
     m = Mission.from_dict({"name": "dive", "waypoints_m": [[5, 0, 2]], "gains": {...}})
     faster = m.with_changes({"reference.cruise_speed_m_s": 2.0,
-                             "gains.natural_frequency_rad_s[0]": 0.6})
+                             "gains.natural_frequency_rad_s[1]": 0.6})
 
 Every form is validated by the same schema and raises the same one-line InputError.
 A Mission is immutable: assigning to it (or to its spec) raises; ``with_changes``
@@ -154,7 +154,7 @@ class Mission:
         changes : dict
             Dotted paths (the campaigns' and batch variants', :mod:`.paths`) to values:
             ``"reference.cruise_speed_m_s"``, and one component of a vector as
-            ``"gains.natural_frequency_rad_s[0]"`` (or ``...rad_s.0``).
+            ``"gains.natural_frequency_rad_s[1]"`` (or ``...rad_s.1``), numbered from 1.
         name : str, optional
             The new mission's name.
         """

@@ -1,8 +1,10 @@
 """Dotted paths into a mission specification: reading, setting, scaling and offsetting fields.
 
 A path names a field by its sections, ``controller.mass_scale`` or
-``current.speed_m_s.mean``; one component of a vector field is selected by an index,
-written ``gains.natural_frequency_rad_s[0]`` or ``initial_state.attitude_deg.2``.
+``current.speed_m_s.mean``; one component of a vector field is selected by its number,
+counted from 1 as every table counts waypoints (docs/guide.md, "Numbering"):
+``gains.natural_frequency_rad_s[1]`` (or ``...rad_s.1``) is the first, ``waypoints_m[2]``
+the second waypoint and ``waypoints_m[2][3]`` its down coordinate.
 Paths are checked against the mission schema (:func:`check`), values are read and set
 in the specification as plain data (:func:`get`, :func:`put`), and :func:`apply` turns a
 specification plus overrides into a validated :func:`~auvguide.missions.schema.mission_file`,
@@ -21,15 +23,21 @@ from pydantic import BaseModel
 from ..errors import InputError
 from .schema import mission_file, validate_mission
 
-_INDEX = re.compile(r"^(?P<head>.+?)(?:\[(?P<bracket>\d+)\]|\.(?P<dotted>\d+))$")
+_INDEX = re.compile(r"(?:\[(\d+)\]|\.(\d+))$")
 
 
 def split(path):
-    """(head, index): ('initial_state.attitude_deg', 2) for a component path, (path, None) otherwise."""
-    match = _INDEX.match(path)
-    if match is None:
-        return path, None
-    return match["head"], int(match["bracket"] if match["bracket"] is not None else match["dotted"])
+    """(head, indices): the field's path and the 0-based positions its component numbers (from 1)
+    select: ('initial_state.attitude_deg', (2,)) for ``initial_state.attitude_deg[3]``,
+    ('waypoints_m', (1, 2)) for ``waypoints_m[2][3]``, (path, ()) for no component. A number
+    below 1 selects nothing: :func:`check` says so."""
+    indices = []
+    while True:
+        match = _INDEX.search(path)
+        if match is None or match.start() == 0:
+            return path, tuple(reversed(indices))
+        indices.append(int(match[1] if match[1] is not None else match[2]) - 1)
+        path = path[: match.start()]
 
 
 def _unwrap(annotation):
@@ -53,7 +61,9 @@ def check(path, model=None):
     None if nothing)."""
     if not isinstance(path, str) or not path or any(not k for k in split(path)[0].split(".")):
         return f"'{path}' is not a dotted path into the mission file"
-    head, index = split(path)
+    head, indices = split(path)
+    if any(i < 0 for i in indices):
+        return "components are numbered from 1 (the first is [1], not [0])"
     node = model if model is not None else mission_file()
     keys = head.split(".")
     for depth, key in enumerate(keys):
@@ -66,35 +76,40 @@ def check(path, model=None):
         if get_origin(node) is dict or node is Any:
             return None
         return f"'{where}' is a value, not a section: it has no '{key}'"
-    if index is None:
-        return None
-    origin = get_origin(node)
-    if origin not in (tuple, list):
-        return f"'{head}' is not a vector: it has no component {index}"
-    args = get_args(node)
-    if origin is tuple and Ellipsis not in args and index >= len(args):
-        return f"component {index} is out of range: {head} has {len(args)} components"
+    for depth, index in enumerate(indices):
+        where = head + "".join(f"[{i + 1}]" for i in indices[:depth])
+        node = _unwrap(node)
+        origin = get_origin(node)
+        if origin not in (tuple, list):
+            return f"'{where}' is not a vector: it has no component {index + 1}"
+        args = get_args(node)
+        if origin is tuple and Ellipsis not in args:
+            if index >= len(args):
+                return f"component {index + 1} is out of range: {where} has {len(args)} components"
+            node = args[index]
+        else:
+            node = args[0] if args else Any
     return None
 
 
 def get(data, path):
     """The value at path in plain specification data (None where there is none)."""
-    head, index = split(path)
+    head, indices = split(path)
     node = data
     for key in head.split("."):
         if not isinstance(node, dict) or key not in node:
             return None
         node = node[key]
-    if index is None:
-        return node
-    if isinstance(node, (list, tuple)) and index < len(node):
-        return node[index]
-    return None
+    for index in indices:
+        if not isinstance(node, (list, tuple)) or not 0 <= index < len(node):
+            return None
+        node = node[index]
+    return node
 
 
 def put(data, path, value, source="variant"):
     """data at path = value (in place), creating sections on the way; a component sets one entry."""
-    head, index = split(path)
+    head, indices = split(path)
     keys = head.split(".")
     node = data
     for key in keys[:-1]:
@@ -103,17 +118,27 @@ def put(data, path, value, source="variant"):
         node = node[key]
         if not isinstance(node, dict):
             raise InputError(source, path, f"'{key}' is not a section of the mission file")
-    if index is None:
+    if not indices:
         node[keys[-1]] = value
         return
-    vector = node.get(keys[-1])
+    node[keys[-1]] = _set_component(node.get(keys[-1]), head, indices, value, path, source)
+
+
+def _set_component(vector, head, indices, value, path, source):
+    """A copy of vector (nested lists) with the component at indices (0-based) set to value."""
+    index = indices[0]
     if not isinstance(vector, (list, tuple)):
-        raise InputError(source, path, f"'{head}' has no vector value to set component {index} of")
-    if index >= len(vector):
-        raise InputError(source, path, f"component {index} is out of range (length {len(vector)})")
+        raise InputError(source, path, f"'{head}' has no vector value to set component {index + 1} of")
+    if not 0 <= index < len(vector):
+        raise InputError(
+            source, path, f"component {index + 1} is out of range: {head} has {len(vector)} (numbered from 1)"
+        )
     vector = list(vector)
-    vector[index] = value
-    node[keys[-1]] = vector
+    if len(indices) == 1:
+        vector[index] = value
+    else:
+        vector[index] = _set_component(vector[index], f"{head}[{index + 1}]", indices[1:], value, path, source)
+    return vector
 
 
 def _numeric(data, path, how, source):
@@ -153,18 +178,11 @@ def fold(overrides, data, source="variant"):
     The vector's other components come from earlier overrides of it, or from data."""
     out = {}
     for path, value in overrides.items():
-        head, index = split(path)
-        if index is None:
+        head, indices = split(path)
+        if not indices:
             out[path] = value
             continue
-        vector = out.get(head, get(data, head))
-        if not isinstance(vector, (list, tuple)):
-            raise InputError(source, path, f"'{head}' has no vector value to set component {index} of")
-        if index >= len(vector):
-            raise InputError(source, path, f"component {index} is out of range (length {len(vector)})")
-        vector = list(vector)
-        vector[index] = value
-        out[head] = vector
+        out[head] = _set_component(out.get(head, get(data, head)), head, indices, value, path, source)
     return out
 
 

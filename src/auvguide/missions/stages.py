@@ -236,7 +236,9 @@ def build_stages(spec, vehicle, controller, waypoints, path) -> Stages:
         metrics=make_record(
             MetricSettings,
             pose_task=chosen.mode.trait("task") == "pose",
-            settle_time=settling_time(spec.gains.natural_frequency_rad_s, spec.gains.damping_ratio),
+            settle_time=np.inf  # no PD gains (a law of its own): nothing counts as settled
+            if spec.gains is None
+            else settling_time(spec.gains.natural_frequency_rad_s, spec.gains.damping_ratio),
         ),
         loop=loop_record(spec, path),
     )

@@ -145,7 +145,7 @@ def _curve(path, field, entry, forward, reverse):
 
 
 def _entry(path, i, raw):
-    field = f"thrusters[{i}]"
+    field = f"thrusters[{i + 1}]"  # numbered from 1, as every table numbers (docs/guide.md)
     if not isinstance(raw, dict):
         raise InputError(path, field, "expected a mapping of the thruster's fields")
     try:
@@ -164,7 +164,7 @@ def parse_thrusters(path, raw_list, raw_allocation, frame):
     entries = [_entry(path, i, raw) for i, raw in enumerate(raw_list)]
     positions, directions, forward, reverse, lags, curves = [], [], [], [], [], []
     for i, e in enumerate(entries):
-        field = f"thrusters[{i}]"
+        field = f"thrusters[{i + 1}]"
         positions.append(_array(path, f"{field}.position", e.position, "m", (3,)))
         if (e.direction is None) == (e.orientation is None):
             raise InputError(path, field, "give either direction or orientation (not both)")
