@@ -168,8 +168,8 @@ def cruise(speed, acceleration=None):
         "max_surge_force_N": float(r.tau[:, 0].max()),
         "max_u_m_s": float(r.x[:, 6].max()),
         "saturated_fraction": fractions,
-        "max_allocation_error_N": r.metrics["max_allocation_error"],
-        "rms_allocation_error_N": r.metrics["rms_allocation_error"],
+        "max_allocation_error_N": r.metrics["max_allocation_error_N_Nm"],
+        "rms_allocation_error_N": r.metrics["rms_allocation_error_N_Nm"],
         "max_error_at_hits_m": r.metrics["max_error_at_hits_m"],
     }
 

@@ -68,7 +68,7 @@ def test_thrusters_without_limits_or_lag_equal_the_ideal_force(tmp_path, name):
     assert np.abs(thrusters.tau - ideal.tau).max() < 1e-9
     assert np.isnan(ideal.hit_time).sum() == np.isnan(thrusters.hit_time).sum()
     np.testing.assert_allclose(thrusters.hit_time[:2], ideal.hit_time[:2], atol=1e-12)
-    assert thrusters.metrics["max_allocation_error"] < 1e-9
+    assert thrusters.metrics["max_allocation_error_N_Nm"] < 1e-9
     assert max(thrusters.actuator_saturated_fraction.values()) == 0.0
 
 
@@ -118,8 +118,8 @@ def test_saturation_and_allocation_error_agree_with_the_columns(saturating):
     cmd = {c: k for k, c in enumerate(r.actuator_columns)}
     tau_cmd = r.actuators[:, [cmd[c] for c in ("X_cmd_N", "Y_cmd_N", "Z_cmd_N", "K_cmd_Nm", "M_cmd_Nm", "N_cmd_Nm")]]
     error = np.linalg.norm(f_cmd @ B_matrix(m).T - tau_cmd, axis=1)[:-1]
-    assert r.metrics["max_allocation_error"] == pytest.approx(error.max(), rel=1e-9)
-    assert 0.0 < r.metrics["rms_allocation_error"] < r.metrics["max_allocation_error"]
+    assert r.metrics["max_allocation_error_N_Nm"] == pytest.approx(error.max(), rel=1e-9)
+    assert 0.0 < r.metrics["rms_allocation_error_N_Nm"] < r.metrics["max_allocation_error_N_Nm"]
     # where no thruster is at a limit the demand is met exactly
     free = ~at_limit.any(axis=1)
     assert free.sum() > 100 and error[free].max() < 1e-9
@@ -133,7 +133,7 @@ def test_saved_thruster_columns_and_summary(saturating):
     ]
     summary = json.loads((folder / "summary.json").read_text())
     assert summary["actuator_saturated_fraction"] == r.actuator_saturated_fraction
-    assert summary["max_allocation_error"] == r.metrics["max_allocation_error"] > 0
+    assert summary["max_allocation_error_N_Nm"] == r.metrics["max_allocation_error_N_Nm"] > 0
     assert summary["actuator_limits"]["thruster_1"] == [-39.913, 51.485]
     back = load_result(folder)
     assert back.actuator_limits == r.actuator_limits

@@ -6,6 +6,7 @@ created), 3 the results could not be written (a full disk, a read-only folder: o
 no partial file left), 130 interrupted (Ctrl-C or SIGTERM).
 """
 
+import os
 import sys
 from pathlib import Path
 from typing import Optional
@@ -41,7 +42,7 @@ class OneLineErrors(TyperGroup):
                 code = 0
             else:
                 err.print(
-                    f"[bold red]error:[/] {escape(' '.join(e.format_message().split()))}",
+                    f"[bold red]error:[/] {escape(' '.join(e.format_message().split()))}{_try_help(e)}",
                     highlight=False,
                     soft_wrap=True,
                 )
@@ -60,15 +61,53 @@ class OneLineErrors(TyperGroup):
         sys.exit(code or 0)
 
 
+def _try_help(e):
+    """The usage error's pointer to the help of the command it came from ("" without one)."""
+    ctx = getattr(e, "ctx", None)
+    if ctx is None:
+        return ""
+    return f"; try '{ctx.command_path} --help'"
+
+
 app = typer.Typer(
     cls=OneLineErrors,
     add_completion=False,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
     help="Nonlinear PD guidance of AUVs through 3-D waypoints (Chen & Lu), on a 6-DOF simulator.",
 )
-out = Console()
-err = Console(stderr=True)
+
+
+def _console(stderr=False):
+    """A console as wide as the terminal, or, writing to a pipe or a file (and no COLUMNS set),
+    as wide as its lines: ``auvguide missions | cat`` is not wrapped at 80 columns."""
+    console = Console(stderr=stderr)
+    if not console.is_terminal and "COLUMNS" not in os.environ:
+        console.width = PIPE_WIDTH
+    return console
+
+
+PIPE_WIDTH = 1000
+out = _console()
+err = _console(stderr=True)
+
+
+def _show_version(value: bool):
+    if value:
+        from ._version import __version__
+
+        out.print(f"auvguide {__version__}", highlight=False)
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(
+    version: bool = typer.Option(
+        False, "--version", callback=_show_version, is_eager=True, help="Show the version and exit."
+    ),
+):
+    """Nonlinear PD guidance of AUVs through 3-D waypoints (Chen & Lu), on a 6-DOF simulator."""
 
 
 def fail_input(error):
@@ -327,6 +366,9 @@ def failure_line(result):
     causes = [f"{name} {100 * f:.0f} %" for name, f in zip(AXIS_NAMES, result.integral_saturated_fraction) if f > 0.01]
     if causes:
         line += "; error integral at gains.integral_limit: " + ", ".join(causes) + " of the steps"
+    diagnosis = result.diagnosis()
+    if diagnosis:
+        line += f"\n{escape(diagnosis)}"
     return line
 
 
@@ -368,15 +410,18 @@ def run(
             require_libraries()
     except InputError as e:
         fail_input(e)
+    from .commands.progress import expected_time, grown_total
     from .signals import interrupts
 
+    expected = max(1, round(expected_time(m) / m.loop.dt))
     with _progress_bar() as bar:  # Ctrl-C here ends the command (130) with nothing written
-        task = bar.add_task(m.name, total=m.loop.n_steps_max, sim_time=0.0, hits=0)
+        task = bar.add_task(m.name, total=expected, sim_time=0.0, hits=0)
 
         def progress(done, total, hits):
             bar.update(
                 task,
                 completed=done,
+                total=grown_total(bar.tasks[0].total, done, total),
                 sim_time=done * m.loop.dt,
                 hits=f"{hits}/{len(m.waypoints)}",
                 description=m.name if done else f"{m.name} (compiling)",

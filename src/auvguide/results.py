@@ -104,6 +104,42 @@ class Result:
     def hit(self):
         return np.isfinite(self.hit_time)
 
+    def __repr__(self):
+        series = f"{len(self.t)} samples" if self.has_series else "no time series"
+        return (
+            f"<Result '{self.mission}' on {self.vehicle}: {self.message} at t = {self.final_time:.2f} s, "
+            f"{int(self.hit.sum())}/{len(self.waypoints)} waypoints hit, {series}>"
+        )
+
+    def summary_table(self):
+        """The run at a glance (what a notebook shows), a pandas DataFrame: status, time, every run
+        metric with its unit, and the diagnosis when it stalled."""
+        import pandas as pd
+
+        rows = {
+            "status": f"{self.message} (code {self.status})",
+            "vehicle": self.vehicle,
+            "current": self.current_model,
+            "final time (s)": f"{self.final_time:.6g}",
+            "waypoints hit": f"{int(self.hit.sum())}/{len(self.waypoints)}",
+        }
+        labels = {m.name: f"{m.label} ({m.unit})" for m in metrics.RUN}
+        for name, value in self.metrics.items():
+            rows[labels[name]] = "-" if value is None else f"{value:.6g}"
+        diagnosis = self.diagnosis()
+        if diagnosis:
+            rows["diagnosis"] = diagnosis
+        return pd.DataFrame({"value": list(rows.values())}, index=pd.Index(list(rows), name=self.mission))
+
+    def _repr_html_(self):
+        from html import escape
+
+        return (
+            f"<p><b>{escape(self.mission)}</b> on {escape(self.vehicle)}: {escape(self.message)}</p>"
+            + self.summary_table()._repr_html_()
+            + self.waypoints_table()._repr_html_()
+        )
+
     @property
     def status_label(self):
         """The status as a sentence (``message``); ``status`` is its code (core/status.py)."""

@@ -137,7 +137,7 @@ RUN = (
         "max along-track past the leg's end",
         "m",
         MAX,
-        "largest x_e - L: how far along the leg past its end the vehicle went before the leg switched",
+        "largest x_e - L: how far along the leg past its end the vehicle went before the leg switched (0: never)",
         "all",
     ),
     Metric("mean_speed_m_s", "mean speed", "m/s", MEAN, "mean speed over ground while a waypoint is active", "all"),

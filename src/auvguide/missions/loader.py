@@ -12,6 +12,7 @@ returns a new, re-validated mission.
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from html import escape
 from pathlib import Path
 
 import numpy as np
@@ -22,7 +23,7 @@ from ..errors import InputError
 from ..vehicles import load_vehicle
 from . import paths
 from .schema import validate_mission
-from .stages import Chosen, build_stages, chosen_entries, controller_scales
+from .stages import Chosen, build_stages, chosen_entries, controller_scales, nominal_gains
 
 FOLDER = Path(__file__).parent
 
@@ -97,6 +98,55 @@ class Mission:
             self.spec == other.spec
             and str(self.vehicle.path) == str(other.vehicle.path)
             and str(self.controller_vehicle.path) == str(other.controller_vehicle.path)
+        )
+
+    def __repr__(self):
+        s = self.spec
+        gains, pd_gains = "", nominal_gains(s)
+        if pd_gains is not None:
+            gains = f", omega_n {_brief(pd_gains[0])} rad/s, zeta {_brief(pd_gains[1])}"
+        return (
+            f"<Mission '{self.name}': {self.vehicle.name}, {len(self.waypoints)} waypoints, "
+            f"{s.reference.mode} reference, current {s.current.model}{gains}, "
+            f"time limit {s.simulation.time_limit_s:g} s>"
+        )
+
+    def summary_table(self):
+        """The mission at a glance (what a notebook shows), a pandas DataFrame: one row a setting."""
+        import pandas as pd
+
+        s = self.spec
+        rows = {
+            "vehicle": self.vehicle.name,
+            "law": s.controller.law,
+            "reference": s.reference.mode,
+            "current": s.current.model,
+            "acceptance radius (m)": s.acceptance_radius_m,
+            "time limit (s)": s.simulation.time_limit_s,
+            "dt (s)": s.simulation.dt_s,
+        }
+        pd_gains = nominal_gains(s)
+        if pd_gains is not None:
+            rows["natural frequency (rad/s)"] = _brief(pd_gains[0])
+            rows["damping ratio"] = _brief(pd_gains[1])
+            rows["integral gain (1/s^3)"] = _brief(s.gains.integral_gain)
+        return pd.DataFrame({"value": [str(v) for v in rows.values()]}, index=pd.Index(list(rows), name=self.name))
+
+    def waypoints_table(self):
+        """One row per waypoint, numbered from 1 as in a Result's: its NED position (m)."""
+        import pandas as pd
+
+        wp = self.waypoints
+        return pd.DataFrame(
+            {"north_m": wp[:, 0], "east_m": wp[:, 1], "down_m": wp[:, 2]},
+            index=pd.RangeIndex(1, len(wp) + 1, name="waypoint"),
+        )
+
+    def _repr_html_(self):
+        return (
+            f"<p><b>Mission {escape(self.name)}</b> ({escape(str(self.path))})</p>"
+            + self.summary_table()._repr_html_()
+            + self.waypoints_table()._repr_html_()
         )
 
     def settings(self):
@@ -191,6 +241,14 @@ def build_mission(spec, path):
     for array in (waypoints, x0):
         array.flags.writeable = False
     return Mission(spec.name, str(path), spec, vehicle, controller, waypoints, x0, stages)
+
+
+def _brief(values):
+    """A vector in a few characters: one value when its components are equal."""
+    values = [float(v) for v in values]
+    if len(set(values)) == 1:
+        return f"{values[0]:.3g} x {len(values)}"
+    return "[" + ", ".join(f"{v:.3g}" for v in values) + "]"
 
 
 def _vehicle(name, path, field_name):

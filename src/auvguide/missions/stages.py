@@ -15,6 +15,7 @@ import numpy as np
 
 from ..core.actuators import ACTUATORS
 from ..core.control import LAWS
+from ..core.control.gains import pose_gains
 from ..core.control.tasks import PATH, POSE
 from ..core.dynamics import PLANTS
 from ..core.environment import CURRENTS
@@ -202,6 +203,23 @@ def controller_scales(spec) -> dict:
     }
 
 
+def nominal_gains(spec):
+    """(omega_n, zeta) arrays of the law's PD gains (either form: K_p = omega_n^2, K_d = 2 zeta
+    omega_n), or None for a mission without them."""
+    g = spec.gains
+    if g is None or (g.alpha is None and g.natural_frequency_rad_s is None):
+        return None
+    kp, kd = pose_gains(g)
+    w = np.sqrt(kp)
+    return w, kd / (2.0 * w)
+
+
+def _settle_time(spec):
+    """The metrics' settling time (core/metrics.py: settling_time); infinite without PD gains."""
+    gains = nominal_gains(spec)
+    return np.inf if gains is None else settling_time(*gains)
+
+
 def build_stages(spec, vehicle, controller, waypoints, path) -> Stages:
     """The Stages of a validated mission (vehicle: the plant's; controller: the controller's
     model of it, model errors applied: ``controller_scales``)."""
@@ -236,9 +254,7 @@ def build_stages(spec, vehicle, controller, waypoints, path) -> Stages:
         metrics=make_record(
             MetricSettings,
             pose_task=chosen.mode.trait("task") == "pose",
-            settle_time=np.inf  # no PD gains (a law of its own): nothing counts as settled
-            if spec.gains is None
-            else settling_time(spec.gains.natural_frequency_rad_s, spec.gains.damping_ratio),
+            settle_time=_settle_time(spec),
         ),
         loop=loop_record(spec, path),
     )
