@@ -1,0 +1,73 @@
+"""Command-line and notebook manners: version, -h, usage errors that point to the help, output
+as wide as its lines into a pipe, progress totals that match the work, short reprs."""
+
+import os
+import subprocess
+
+import pytest
+from test_cli import console_script, invoke, run_script
+
+import auvguide as ag
+from auvguide.cli import failure_line
+from auvguide.commands.progress import expected_time, grown_total
+
+
+def test_version_and_short_help():
+    r = invoke("--version")
+    assert r.exit_code == 0 and r.stdout.strip() == f"auvguide {ag.__version__}"
+    for args in (["-h"], ["run", "-h"], ["campaign", "-h"]):
+        r = invoke(*args)
+        assert r.exit_code == 0 and "Usage" in r.stdout, args
+
+
+def test_a_usage_error_points_to_the_commands_help():
+    r = run_script("run", "case1", "--frobnicate")
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].endswith("try 'auvguide run --help'"), r.stderr
+
+
+def test_piped_output_is_not_wrapped_at_80_columns():
+    env = {k: v for k, v in os.environ.items() if k != "COLUMNS"}  # a pipe, no width asked for
+    r = subprocess.run([console_script(), "missions"], capture_output=True, text=True, env=env, timeout=300)
+    lines = [line for line in r.stdout.splitlines() if line.strip()]
+    assert r.returncode == 0 and len(lines) == len(ag.builtin_missions()) + 1
+    assert max(map(len, lines)) > 80
+
+
+@pytest.mark.parametrize("name", ["case1", "case1-smooth", "remus100-alos"])
+def test_the_run_bar_counts_to_the_expected_completion(name):
+    m = ag.Mission.builtin(name)
+    r = ag.simulate(m, notice=None)
+    limit = m.loop.n_steps_max * m.loop.dt
+    assert expected_time(m) <= limit
+    assert expected_time(m) == pytest.approx(r.final_time, rel=0.1)
+
+
+def test_a_bar_past_its_estimate_grows_toward_the_limit():
+    assert grown_total(100, 50, 1000) == 100
+    assert grown_total(100, 120, 1000) == 150
+    assert grown_total(100, 900, 1000) == 1000
+
+
+def test_short_reprs_and_notebook_tables():
+    m = ag.Mission.builtin("case1")
+    text = repr(m)
+    assert "\n" not in text and len(text) < 200 and "6 waypoints" in text and "omega_n" in text
+    html = m._repr_html_()
+    assert "natural frequency" in html and "<th>6</th>" in html and "<th>0</th>" not in html
+    r = ag.simulate(m.with_changes({"simulation.time_limit_s": 5.0}), notice=None)
+    text = repr(r)
+    assert "\n" not in text and len(text) < 200 and "1/6 waypoints hit" in text
+    html = r._repr_html_()
+    assert "max settled tracking error (m)" in html and "closest_m" in html
+    runs = ag.run_batch([m.with_changes({"simulation.time_limit_s": 5.0})])
+    assert repr(runs).startswith("<Runs: 1 runs") and "status_label" in runs._repr_html_()
+
+
+def test_the_failure_line_carries_the_diagnosis():
+    m = ag.Mission.builtin("case1-current").with_changes(
+        {"gains.integral_gain": [0.0] * 6, "simulation.time_limit_s": 300.0}
+    )
+    line = failure_line(ag.simulate(m, notice=None))
+    assert "stuck on waypoint 2" in line and "remedy: integral action" in line
