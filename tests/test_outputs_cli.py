@@ -5,11 +5,11 @@ import os
 import subprocess
 
 import pytest
-from test_cli import console_script, invoke, run_script
 
 import auvguide as ag
 from auvguide.cli import failure_line
 from auvguide.commands.progress import expected_time, grown_total
+from test_cli import console_script, invoke, run_script
 
 
 def test_version_and_short_help():
