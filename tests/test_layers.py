@@ -34,6 +34,7 @@ LAYERS = [
 ALLOWED_UPWARD = {
     ("auvguide.results", "auvguide.plots"): "Result.plot: the figure set in a notebook (docs/model.md §9)",
     ("auvguide.results", "auvguide.interop.mcap_export"): "Result.to_mcap: the run for Foxglove (docs/interop.md)",
+    ("auvguide.batch", "auvguide.plots.overlay"): "Runs.plot: a batch's trajectories overlaid (docs/guide.md)",
 }
 """The documented conveniences: a Result method that imports an output writer when it is called.
 They are the only upward imports, and the import graph without them has no circle."""

@@ -116,3 +116,22 @@ UNITS = {"m": "_m", "m/s": "_m_s", "s": "_s", "N s": "_N_s", "N, N m": "_N_Nm"}
 def test_every_metric_name_carries_its_unit():
     for m in metrics.RUN + metrics.LEGS:
         assert m.name.endswith(UNITS[m.unit]), m.name
+
+
+def test_stored_campaign_runs_come_back_with_their_series(tmp_path):
+    from auvguide.campaign import load_campaign, run_row
+    from auvguide.campaign.store import Store
+
+    campaign = load_campaign("case1-robustness", runs=2)
+    rows = [run_row(campaign, i) for i in range(2)]
+    store = Store.open(campaign, tmp_path)
+    store.insert(rows)
+    store.close()
+    runs = ag.rerun_campaign(tmp_path, [1, 0], record="every 100")
+    assert runs.ids == [1, 0] and list(runs.to_dataframe().index) == [1, 0]
+    for result, row in zip(runs, reversed(rows)):
+        assert result.has_series and result.metrics["max_tracking_error_m"] == row["max_tracking_error_m"]
+        assert result.steps == row["steps"]
+    df = runs.timeseries()
+    assert list(df["run"].unique()) == [1, 0]
+    assert len(runs.plot().axes[0].lines) == 2

@@ -24,6 +24,7 @@ _PUBLIC = {
     "load_result": "results",
     "run_batch": "batch",
     "variant": "batch",
+    "rerun_campaign": "campaign.reruns",
     "write_report": "report",
 }
 

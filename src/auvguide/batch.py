@@ -96,7 +96,7 @@ def run_one(mission, record=False):
 class Runs(list):
     """The Results of a batch, in the order of its missions; runs are numbered from 1 in its tables
     (``runs[k - 1]`` is run k, as Python lists count from 0); runs re-run from a campaign keep
-    the campaign's run ids instead (``ids``)."""
+    the campaign's run ids instead (``ids``; :func:`auvguide.reruns.rerun_campaign`)."""
 
     ids = None  # the runs' numbers in the tables, when they are not 1 .. n
 
@@ -165,29 +165,6 @@ class Runs(list):
         if labels is None:
             labels = [f"run {k}: {r.mission}" for k, r in zip(self.run_numbers(), self)]
         return overlay_figure(self, labels)
-
-    @classmethod
-    def from_campaign(cls, db, run_ids, record=True, workers=None):
-        """Stored runs of a campaign (or of one comparison cell) re-run with their time series:
-        the same runs, bit for bit, as the database's rows (``auvguide run --from-campaign``).
-
-        Parameters
-        ----------
-        db : str or Path
-            The campaign database (``campaign.sqlite``) or its folder.
-        run_ids : sequence of int
-            The runs, by the ids the database and its report use.
-        record : bool or str
-            As :func:`run_batch` (default True).
-        workers : int, optional
-            Threads (default: all cores).
-        """
-        from .commands.campaign import mission_from_campaign
-
-        run_ids = [int(i) for i in run_ids]
-        runs = run_batch([mission_from_campaign(db, i)[0] for i in run_ids], workers=workers, record=record)
-        runs.ids = run_ids
-        return runs
 
     def __repr__(self):
         ok = sum(r.ok for r in self)

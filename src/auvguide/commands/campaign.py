@@ -14,16 +14,14 @@ from rich.table import Table
 from rich.text import Text
 
 from .._version import __version__
-from ..batch import variant
+from ..campaign.reruns import stored_mission
 from ..campaign.runner import check_scheduler
 from ..campaign.spec import load_campaign
-from ..campaign.store import check_target, count_below, db_path, load_row, read_meta
+from ..campaign.store import check_target, count_below, db_path, read_meta
 from ..core import metrics
 from ..core.status import FINISHED, MESSAGES, NON_FINITE, PITCH_SINGULAR, TIME_LIMIT
 from ..errors import InputError
 from ..io import check_folder
-from ..missions import build_mission
-from ..missions.schema import validate_mission
 from ..report.campaign import write_campaign_outputs
 from ..signals import interrupts
 
@@ -339,13 +337,7 @@ def _short(v):
 
 def mission_from_campaign(db, run_id):
     """(Mission, row, default run folder) of one stored run: the base mission and the run's overrides."""
-    row, meta = load_row(db, run_id)
-    payload = json.loads(meta["payload"])
-    base = build_mission(validate_mission(payload["base"], payload["base_path"]), payload["base_path"])
-    mission = variant(base, json.loads(row["overrides"]), name=f"{meta['name']}-run{int(run_id)}")
-    db = Path(db)
-    folder = (db if db.is_dir() else db.parent) / f"run-{int(run_id)}"
-    return mission, row, folder
+    return stored_mission(db, run_id)
 
 
 def differences(result, row):
