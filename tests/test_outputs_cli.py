@@ -8,7 +8,7 @@ import pytest
 
 import auvguide as ag
 from auvguide.cli import failure_line
-from auvguide.commands.progress import expected_time, grown_total
+from auvguide.missions.duration import expected_time, grown_total
 from test_cli import console_script, invoke, run_script
 
 
@@ -42,6 +42,16 @@ def test_the_run_bar_counts_to_the_expected_completion(name):
     limit = m.loop.n_steps_max * m.loop.dt
     assert expected_time(m) <= limit
     assert expected_time(m) == pytest.approx(r.final_time, rel=0.1)
+
+
+def test_simulate_reports_progress_against_the_expected_completion():
+    m = ag.Mission.builtin("case1")
+    calls = []
+    r = ag.simulate(m, progress=lambda done, total, hits: calls.append((done, total)), notice=None)
+    assert calls[-1] == (r.steps, r.steps)
+    totals = [t for _, t in calls]
+    assert totals[0] == pytest.approx(r.steps, rel=0.1) and max(totals) < m.loop.n_steps_max
+    assert all(done <= total for done, total in calls)
 
 
 def test_a_bar_past_its_estimate_grows_toward_the_limit():

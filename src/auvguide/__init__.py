@@ -3,7 +3,9 @@
     import auvguide as ag
     m = ag.Mission.builtin("case1-smooth").with_changes({"reference.cruise_speed_m_s": 2.0})
     r = ag.simulate(m)
-    r.to_dataframe(); r.waypoints_table(); r.plot()
+    r.to_dataframe(angles="deg"); r.waypoints_table(); r.plot()
+    runs = ag.run_batch((m.with_changes({"gains.natural_frequency_rad_s[1]": w}) for w in (0.1, 0.2)), record=True)
+    runs.to_dataframe(); runs.timeseries(); runs.plot()   # one row a run; long format; overlay
     ag.write_report(r, "out/")          # out/report.html, rotatable and scrubbable
     from auvguide.animate import animate; animate(r, "out/run.gif")
 

@@ -410,18 +410,17 @@ def run(
             require_libraries()
     except InputError as e:
         fail_input(e)
-    from .commands.progress import expected_time, grown_total
+    from .missions.duration import expected_steps
     from .signals import interrupts
 
-    expected = max(1, round(expected_time(m) / m.loop.dt))
     with _progress_bar() as bar:  # Ctrl-C here ends the command (130) with nothing written
-        task = bar.add_task(m.name, total=expected, sim_time=0.0, hits=0)
+        task = bar.add_task(m.name, total=expected_steps(m), sim_time=0.0, hits=0)
 
-        def progress(done, total, hits):
+        def progress(done, total, hits):  # total: the expected completion (missions/duration.py)
             bar.update(
                 task,
                 completed=done,
-                total=grown_total(bar.tasks[0].total, done, total),
+                total=total,
                 sim_time=done * m.loop.dt,
                 hits=f"{hits}/{len(m.waypoints)}",
                 description=m.name if done else f"{m.name} (compiling)",

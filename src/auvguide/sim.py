@@ -20,6 +20,7 @@ from .core.records import replace_record
 from .core.status import MESSAGES
 from .core.workspace import make_workspace
 from .missions import load_mission
+from .missions.duration import expected_steps, grown_total
 from .results import Result
 
 
@@ -116,8 +117,11 @@ def simulate(mission, progress=None, notice=_stderr):
     mission : Mission or str
         A Mission, a built-in mission's name or a mission file's path.
     progress : callable, optional
-        ``progress(steps_done, steps_max, waypoints_hit)``, called about ten times a second while
-        the run goes (the kernel releases the GIL and runs in a worker thread).
+        ``progress(steps_done, steps_expected, waypoints_hit)``, called about ten times a second
+        while the run goes (the kernel releases the GIL and runs in a worker thread);
+        steps_expected is the steps the mission is expected to take to its last waypoint
+        (``missions.duration``), grown as the run passes it, up to the step budget; the last
+        call has steps_done == steps_expected.
     notice : callable, optional
         ``notice(line)``, called once before the loop is compiled for this mission's stages
         (default: the line goes to stderr; None: nothing is said).
@@ -135,15 +139,18 @@ def simulate(mission, progress=None, notice=_stderr):
 
     worker = threading.Thread(target=work, daemon=True)
     worker.start()
+    total = expected_steps(mission) if progress is not None else 0
     while worker.is_alive():
         worker.join(0.1)
         if progress is not None:
-            progress(int(out.progress[0]), mission.loop.n_steps_max, int(np.isfinite(out.hit_time).sum()))
+            done = int(out.progress[0])
+            total = grown_total(total, done, mission.loop.n_steps_max)
+            progress(done, total, int(np.isfinite(out.hit_time).sum()))
     if "error" in box:
         raise box["error"]
     status, steps, n = box["value"]
     if progress is not None:
-        progress(steps, mission.loop.n_steps_max, int(np.isfinite(out.hit_time).sum()))
+        progress(steps, steps, int(np.isfinite(out.hit_time).sum()))
     return make_result(mission, status, steps, n, rec, out, time.perf_counter() - start)
 
 

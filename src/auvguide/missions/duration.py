@@ -1,4 +1,5 @@
-"""How long a run is expected to take (simulated s): the total the ``run`` command's bar counts to.
+"""How long a run is expected to take (simulated s): the total ``simulate``'s progress reports count
+to (the ``run`` command's bar).
 
 Each leg (from the start for the first) is estimated by the way its task moves along it:
 path following at its surge speed; the smooth reference's trapezoid (cruise speed,
@@ -11,7 +12,7 @@ limit; a run that takes longer moves the bar's total on (:func:`grown_total`).
 import numpy as np
 
 from ..core.metrics import nominal_step_error
-from ..missions.stages import nominal_gains
+from .stages import nominal_gains
 
 
 def _settle_to(ratio, natural_frequency, damping_ratio):
@@ -53,6 +54,11 @@ def expected_time(mission):
     return float(min(limit, total))
 
 
+def expected_steps(mission):
+    """:func:`expected_time` in plant steps (at least 1)."""
+    return max(1, round(expected_time(mission) / mission.loop.dt))
+
+
 def grown_total(total, done, limit):
-    """The bar's total once done has passed the estimate: a quarter more, at most the limit."""
-    return total if done < total else min(limit, max(total, 1.25 * done))
+    """The total once done has passed the estimate: a quarter more, at most the limit."""
+    return total if done < total else min(limit, max(total, round(1.25 * done)))
