@@ -8,6 +8,7 @@ import pandas as pd
 import pytest
 
 import auvguide as ag
+from auvguide.core.status import MESSAGES
 from auvguide.errors import InputError
 from auvguide.results import COLUMNS
 from test_cli import BAD_MISSIONS, CASE1, case1_data, write_yaml
@@ -223,7 +224,8 @@ def test_campaign_table_has_one_row_per_run(tmp_path):
     assert list(df.index) == [0, 1, 2] and df.index.name == "run_id"
     for row in rows:
         got = df.loc[row["run_id"]]
-        assert got["status"] == row["status"] and got["success"] == bool(row["success"])
+        assert got["status_label"] == row["status"] and got["success"] == bool(row["success"])
+        assert got["status"] == next(c for c, text in MESSAGES.items() if text == row["status"])
         assert got["max_tracking_error_m"] == row["max_tracking_error_m"]
         assert isinstance(got["hit_times_s"], list) and isinstance(got["samples"], dict)
 

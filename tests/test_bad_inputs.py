@@ -588,8 +588,10 @@ def load(kind, data, folder):
 
 
 def related(field, path):
-    """field names path, a section holding it, or (inside a distribution) the parameter."""
-    field, path = field.replace("[", ".").replace("]", ""), path.replace("[", ".").replace("]", "")
+    """field names path, a section holding it, or (inside a distribution) the parameter; the
+    field numbers list items from 1 (``[1]``), the path by their 0-based positions."""
+    field = re.sub(r"\[(\d+)\]", lambda m: f".{int(m[1]) - 1}", field)
+    path = path.replace("[", ".").replace("]", "")
     return field == path or path.startswith(field + ".") or field.startswith(path + ".")
 
 

@@ -81,3 +81,26 @@ def test_the_failure_line_carries_the_diagnosis():
     )
     line = failure_line(ag.simulate(m, notice=None))
     assert "stuck on waypoint 2" in line and "remedy: integral action" in line
+
+
+def test_campaign_numbers_are_not_truncated_in_a_narrow_terminal():
+    from rich.console import Console
+
+    from auvguide.commands.campaign import report_table
+    from auvguide.core import metrics
+
+    values = {"count": 10, "p5": 0.88123, "p50": 1234.5678, "p95": 0.000123456, "max": 278.63048}
+    report = {
+        "success_rate": 0.88,
+        "success_rate_95ci": (0.8, 0.93),
+        "campaign": "c",
+        "stored": 10,
+        "runs": 10,
+        "metrics": {m.name: values for m in metrics.RUN},
+    }
+    console = Console(width=60, record=True)
+    console.print(report_table(report))
+    text = console.export_text()
+    assert "…" not in text
+    for number in ("0.8812", "1235", "0.000123", "278.6"):
+        assert text.count(number) == len(metrics.RUN)

@@ -2,7 +2,10 @@
 
 import json
 
+from ..core.status import MESSAGES
 from .store import load_rows
+
+_CODES = {message: code for code, message in MESSAGES.items()}
 
 _JSON_COLUMNS = ("overrides", "samples", "hit_times_s", "closest_m")
 
@@ -10,7 +13,8 @@ _JSON_COLUMNS = ("overrides", "samples", "hit_times_s", "closest_m")
 def runs_dataframe(db):
     """Every stored run of database db (file or folder): index run_id, the database's columns.
 
-    Vectors stored as JSON text (hit times, closest approaches, drawn vectors) come back
+    ``status`` is the status code and ``status_label`` its sentence, as in a batch's table (an
+    invalid variant's status has code -1). Vectors stored as JSON text (hit times, closest approaches, drawn vectors) come back
     as lists; a drawn parameter has its own column under its dotted path.
     """
     import pandas as pd
@@ -23,5 +27,6 @@ def runs_dataframe(db):
             if isinstance(value, str) and (key in _JSON_COLUMNS or value[:1] == "["):
                 row[key] = json.loads(value)
         row["success"] = bool(row["success"])
+        row["status"], row["status_label"] = _CODES.get(row["status"], -1), row["status"]  # as a batch's
         decoded.append(row)
     return pd.DataFrame(decoded).set_index("run_id").sort_index()

@@ -280,18 +280,23 @@ def report_table(report):
     title = f"{report['campaign']}: {report['stored']}/{report['runs']} runs, success " + (
         f"{100 * rate:.1f} % (95 % CI {100 * lo:.1f}-{100 * hi:.1f} %)" if rate is not None else "-"
     )
-    table = Table(title=Text(title))
-    table.add_column("metric", no_wrap=True)
-    table.add_column("runs", no_wrap=True)
-    for name in ("p5", "p50", "p95", "max"):
-        table.add_column(name, justify="right", no_wrap=True)
+    rows = []
     for metric in metrics.RUN:
         m = report["metrics"][metric.name]
-        table.add_row(
-            f"{metric.label} ({metric.unit})",
-            f"{m['count']} {'all' if metric.population == 'all' else 'ok'}",
-            *(_fmt(m.get(k)) for k in ("p5", "p50", "p95", "max")),
+        rows.append(
+            [
+                f"{metric.label} ({metric.unit})",
+                f"{m['count']} {'all' if metric.population == 'all' else 'ok'}",
+                *(_fmt(m.get(k)) for k in ("p5", "p50", "p95", "max")),
+            ]
         )
+    table = Table(title=Text(title))
+    table.add_column("metric", overflow="fold")  # the labels wrap in a narrow terminal; numbers never shrink
+    for j, name in enumerate(("runs", "p5", "p50", "p95", "max"), start=1):
+        width = max([len(name)] + [len(r[j]) for r in rows])
+        table.add_column(name, justify="left" if j == 1 else "right", no_wrap=True, min_width=width)
+    for row in rows:
+        table.add_row(*row)
     return table
 
 
