@@ -14,8 +14,9 @@ def runs_dataframe(db):
     """Every stored run of database db (file or folder): index run_id, the database's columns.
 
     ``status`` is the status code and ``status_label`` its sentence, as in a batch's table (an
-    invalid variant's status has code -1). Vectors stored as JSON text (hit times, closest approaches, drawn vectors) come back
-    as lists; a drawn parameter has its own column under its dotted path.
+    invalid variant's status has code -1). Vectors stored as JSON text (hit times, closest
+    approaches, drawn vectors) come back as lists; a drawn parameter has its own column under
+    its dotted path.
     """
     import pandas as pd
 
