@@ -395,7 +395,9 @@ def run(
     campaign_row = None
     try:
         if (mission is None) == (from_campaign is None):
-            raise InputError("run", "", "give a mission, or --from-campaign DB RUN_ID (not both)")
+            raise InputError(
+                "run", "", "give a mission, or --from-campaign DB RUN_ID (not both); try 'auvguide run --help'"
+            )
         if from_campaign is not None:
             from .commands.campaign import mission_from_campaign
 
