@@ -544,7 +544,7 @@ BAD = [
     ),
     (
         "component-out-of-range",
-        _set("parameters/initial_state.attitude_deg.3", {"uniform": [0, 1]}),
+        _set("parameters/initial_state.attitude_deg.4", {"uniform": [0, 1]}),
         "parameters.initial_state.attitude_deg.4",
         "out of range",
     ),
