@@ -115,11 +115,11 @@ MISSIONS = [
     mission("record-every-zero", at(CASE1, "simulation.record_every", 0), "simulation.record_every"),
     mission("radius-string", at(CASE1, "acceptance_radius_m", "0.1"), "acceptance_radius_m"),
     mission("radius-true", at(CASE1, "acceptance_radius_m", True), "acceptance_radius_m"),
-    mission("waypoint-string", at(CASE1, "waypoints_m.1.0", "20"), "waypoints_m.1.0"),
-    mission("waypoint-bool", at(CASE1, "waypoints_m.2.2", False), "waypoints_m.2.2"),
-    mission("waypoint-two-numbers", at(CASE1, "waypoints_m.1", [1.0, 2.0]), "waypoints_m.1"),
-    mission("waypoint-inf", at(CASE1, "waypoints_m.3.1", float("inf")), "waypoints_m.3.1"),
-    mission("position-bool", at(CASE1, "initial_state.position_m", [True, 0, 0]), "initial_state.position_m.0"),
+    mission("waypoint-string", at(CASE1, "waypoints_m.1.0", "20"), "waypoints_m[2][1]"),
+    mission("waypoint-bool", at(CASE1, "waypoints_m.2.2", False), "waypoints_m[3][3]"),
+    mission("waypoint-two-numbers", at(CASE1, "waypoints_m.1", [1.0, 2.0]), "waypoints_m[2]"),
+    mission("waypoint-inf", at(CASE1, "waypoints_m.3.1", float("inf")), "waypoints_m[4][2]"),
+    mission("position-bool", at(CASE1, "initial_state.position_m", [True, 0, 0]), "initial_state.position_m[1]"),
     mission("attitude-four", at(CASE1, "initial_state.attitude_deg", [0, 0, 0, 0]), "initial_state.attitude_deg"),
     mission("gain-string", at(CASE1, GAINS6, ["0.15"] * 3 + [1.0] * 3), GAINS6),
     mission("damping-true", at(CASE1, "gains.damping_ratio", [True] * 6), "gains.damping_ratio"),
@@ -371,13 +371,13 @@ CAMPAIGNS = [
     campaign("unknown-path", param({"uniform": [0.9, 1.1]}, "controller.mass"), "parameters.controller.mass"),
     campaign(
         "component-out-of-range",
-        param({"uniform": [0, 1]}, "initial_state.attitude_deg[3]"),
-        "parameters.initial_state.attitude_deg[3]",
+        param({"uniform": [0, 1]}, "initial_state.attitude_deg[4]"),
+        "parameters.initial_state.attitude_deg[4]",
     ),
     campaign(
         "component-of-a-number",
-        param({"uniform": [0, 1]}, "controller.mass_scale.0"),
-        "parameters.controller.mass_scale.0",
+        param({"uniform": [0, 1]}, "controller.mass_scale.1"),
+        "parameters.controller.mass_scale.1",
     ),
     campaign(
         "override-dt-true", at(SHORT_CAMPAIGN, "overrides", {"simulation.dt_s": True}), "overrides.simulation.dt_s"
@@ -588,8 +588,10 @@ def load(kind, data, folder):
 
 
 def related(field, path):
-    """field names path, a section holding it, or (inside a distribution) the parameter."""
-    field, path = field.replace("[", ".").replace("]", ""), path.replace("[", ".").replace("]", "")
+    """field names path, a section holding it, or (inside a distribution) the parameter; the
+    field numbers list items from 1 (``[1]``), the path by their 0-based positions."""
+    field = re.sub(r"\[(\d+)\]", lambda m: f".{int(m[1]) - 1}", field)
+    path = path.replace("[", ".").replace("]", "")
     return field == path or path.startswith(field + ".") or field.startswith(path + ".")
 
 

@@ -14,12 +14,13 @@ from .core import metrics
 from .core.actuators import CHANNELS_MAX, channels, limits
 from .core.jit import CACHE_DIR
 from .core.loop import continuous_input, make_loop_state, plant_attitude, run_closed_loop, run_closed_loop_uncached
-from .core.metrics import Outcome
+from .core.metrics import make_outcome
 from .core.recording import empty_record
 from .core.records import replace_record
 from .core.status import MESSAGES
 from .core.workspace import make_workspace
 from .missions import load_mission
+from .missions.duration import expected_steps, grown_total
 from .results import Result
 
 
@@ -28,15 +29,7 @@ def allocate(mission, record=True):
     loop = mission.loop
     n_rec = loop.n_steps_max // loop.record_every + 2 if record else 0  # + the final state
     n_wp = len(mission.waypoints)
-    out = Outcome(
-        np.full(n_wp, np.nan),
-        np.full(n_wp, np.inf),
-        np.zeros(12, np.int64),
-        np.zeros(CHANNELS_MAX, np.int64),
-        np.zeros(metrics.N_RUN),
-        np.zeros((n_wp, metrics.N_LEG)),
-        np.zeros(1, np.int64),
-    )
+    out = make_outcome(n_wp, CHANNELS_MAX)
     return empty_record(n_rec, len(mission.actuator_columns), len(mission.guidance_columns)), out
 
 
@@ -124,8 +117,11 @@ def simulate(mission, progress=None, notice=_stderr):
     mission : Mission or str
         A Mission, a built-in mission's name or a mission file's path.
     progress : callable, optional
-        ``progress(steps_done, steps_max, waypoints_hit)``, called about ten times a second while
-        the run goes (the kernel releases the GIL and runs in a worker thread).
+        ``progress(steps_done, steps_expected, waypoints_hit)``, called about ten times a second
+        while the run goes (the kernel releases the GIL and runs in a worker thread);
+        steps_expected is the steps the mission is expected to take to its last waypoint
+        (``missions.duration``), grown as the run passes it, up to the step budget; the last
+        call has steps_done == steps_expected.
     notice : callable, optional
         ``notice(line)``, called once before the loop is compiled for this mission's stages
         (default: the line goes to stderr; None: nothing is said).
@@ -143,23 +139,24 @@ def simulate(mission, progress=None, notice=_stderr):
 
     worker = threading.Thread(target=work, daemon=True)
     worker.start()
+    total = expected_steps(mission) if progress is not None else 0
     while worker.is_alive():
         worker.join(0.1)
         if progress is not None:
-            progress(int(out.progress[0]), mission.loop.n_steps_max, int(np.isfinite(out.hit_time).sum()))
+            done = int(out.progress[0])
+            total = grown_total(total, done, mission.loop.n_steps_max)
+            progress(done, total, int(np.isfinite(out.hit_time).sum()))
     if "error" in box:
         raise box["error"]
     status, steps, n = box["value"]
     if progress is not None:
-        progress(steps, mission.loop.n_steps_max, int(np.isfinite(out.hit_time).sum()))
+        progress(steps, steps, int(np.isfinite(out.hit_time).sum()))
     return make_result(mission, status, steps, n, rec, out, time.perf_counter() - start)
 
 
 def make_result(mission, status, steps, n, rec, out, wall_time=0.0):
     """Result from the kernel's outputs (the first n recorded samples)."""
-    run_metrics, leg_metrics = metrics.finalize(out.run, out.legs)
-    if mission.follows_path:  # the pose task's tracking error does not apply
-        run_metrics["max_tracking_error_m"] = None
+    run_metrics, leg_metrics = metrics.finalize(out, pose_task=not mission.follows_path)
     names = channels(mission.stages.actuators)
     return Result(
         mission=mission.name,

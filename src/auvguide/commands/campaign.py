@@ -14,16 +14,14 @@ from rich.table import Table
 from rich.text import Text
 
 from .._version import __version__
-from ..batch import variant
+from ..campaign.reruns import stored_mission
 from ..campaign.runner import check_scheduler
 from ..campaign.spec import load_campaign
-from ..campaign.store import check_target, count_below, db_path, load_row, read_meta
+from ..campaign.store import check_target, count_below, db_path, read_meta
 from ..core import metrics
 from ..core.status import FINISHED, MESSAGES, NON_FINITE, PITCH_SINGULAR, TIME_LIMIT
 from ..errors import InputError
 from ..io import check_folder
-from ..missions import build_mission
-from ..missions.schema import validate_mission
 from ..report.campaign import write_campaign_outputs
 from ..signals import interrupts
 
@@ -282,18 +280,23 @@ def report_table(report):
     title = f"{report['campaign']}: {report['stored']}/{report['runs']} runs, success " + (
         f"{100 * rate:.1f} % (95 % CI {100 * lo:.1f}-{100 * hi:.1f} %)" if rate is not None else "-"
     )
-    table = Table(title=Text(title))
-    table.add_column("metric", no_wrap=True)
-    table.add_column("runs", no_wrap=True)
-    for name in ("p5", "p50", "p95", "max"):
-        table.add_column(name, justify="right", no_wrap=True)
+    rows = []
     for metric in metrics.RUN:
         m = report["metrics"][metric.name]
-        table.add_row(
-            f"{metric.label} ({metric.unit})",
-            f"{m['count']} {'all' if metric.population == 'all' else 'ok'}",
-            *(_fmt(m.get(k)) for k in ("p5", "p50", "p95", "max")),
+        rows.append(
+            [
+                f"{metric.label} ({metric.unit})",
+                f"{m['count']} {'all' if metric.population == 'all' else 'ok'}",
+                *(_fmt(m.get(k)) for k in ("p5", "p50", "p95", "max")),
+            ]
         )
+    table = Table(title=Text(title))
+    table.add_column("metric", overflow="fold")  # the labels wrap in a narrow terminal; numbers never shrink
+    for j, name in enumerate(("runs", "p5", "p50", "p95", "max"), start=1):
+        width = max([len(name)] + [len(r[j]) for r in rows])
+        table.add_column(name, justify="left" if j == 1 else "right", no_wrap=True, min_width=width)
+    for row in rows:
+        table.add_row(*row)
     return table
 
 
@@ -339,13 +342,7 @@ def _short(v):
 
 def mission_from_campaign(db, run_id):
     """(Mission, row, default run folder) of one stored run: the base mission and the run's overrides."""
-    row, meta = load_row(db, run_id)
-    payload = json.loads(meta["payload"])
-    base = build_mission(validate_mission(payload["base"], payload["base_path"]), payload["base_path"])
-    mission = variant(base, json.loads(row["overrides"]), name=f"{meta['name']}-run{int(run_id)}")
-    db = Path(db)
-    folder = (db if db.is_dir() else db.parent) / f"run-{int(run_id)}"
-    return mission, row, folder
+    return stored_mission(db, run_id)
 
 
 def differences(result, row):
