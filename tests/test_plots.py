@@ -79,9 +79,10 @@ def test_paper_frame_puts_the_dive_downward(case1):
         "paper.png": plots.trajectory_figure(case1, paper_frame=True),
         "ned.png": plots.trajectory_figure(case1, paper_frame=False),
     }
-    # paper frame: z = -depth, so the 30 m deep waypoints sit at z = -30 on a normal axis
+    # paper frame: the height -z, so the 30 m deep waypoints sit at -30 on a normal axis; the
+    # label says so in the frame the run used (NED), never "paper frame"
     ax = figs["paper.png"].axes[0]
-    assert "paper frame: -depth" in ax.get_zlabel()
+    assert "height" in ax.get_zlabel() and "NED" in ax.get_zlabel() and "paper" not in ax.get_zlabel()
     lo, hi = ax.get_zlim3d()
     assert lo < -29 and hi > -1 and lo < hi
     path_line = [line for line in ax.get_lines() if line.get_label() == "AUV path"][0]
@@ -89,7 +90,7 @@ def test_paper_frame_puts_the_dive_downward(case1):
     assert z.min() == pytest.approx(-case1.x[:, 2].max(), abs=0.1) and z[0] == pytest.approx(0.0, abs=1e-9)
     # NED frame: depth on an inverted axis (increasing downward)
     ax = figs["ned.png"].axes[0]
-    assert "depth" in ax.get_zlabel()
+    assert "NED" in ax.get_zlabel() and "depth" in ax.get_zlabel()
     lo, hi = ax.get_zlim3d()
     assert lo > hi and lo > 29
 

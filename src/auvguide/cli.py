@@ -337,6 +337,9 @@ def run(
     ),
     out_dir: Optional[str] = typer.Option(None, "--out", help="Run folder (default: results/<mission>)."),
     figures: bool = typer.Option(True, help="Write the figures."),
+    formats: str = typer.Option("png", "--formats", help="Figure formats, comma-separated: png, pdf, svg."),
+    dpi: float = typer.Option(120.0, "--dpi", min=10.0, max=1200.0, help="Resolution of the PNG figures."),
+    titles: bool = typer.Option(True, "--titles/--no-titles", help="Title lines above the figures' panels."),
     from_campaign: Optional[tuple[Path, int]] = typer.Option(
         None,
         "--from-campaign",
@@ -362,6 +365,12 @@ def run(
             m = load_mission(mission)
             default_folder = Path("results") / m.name
         folder = check_folder(out_dir if out_dir is not None else default_folder)  # before the run
+        from .plots.style import check_formats
+
+        try:
+            formats = check_formats(formats)
+        except ValueError as e:
+            raise InputError("--formats", "", str(e)) from None
         if mcap:
             from .interop.mcap_export import require_libraries
 
@@ -398,7 +407,7 @@ def run(
             if figures:
                 from .plots import save_figures
 
-                written = save_figures(result, folder)
+                written = save_figures(result, folder, formats=formats, dpi=dpi, titles=titles)
             if mcap:
                 result.to_mcap(folder)
         except OSError as e:

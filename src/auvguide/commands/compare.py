@@ -1,4 +1,5 @@
-"""``auvguide compare``: validate, run every cell, write comparison.csv, comparison.md and the figures."""
+"""``auvguide compare``: validate, run every cell, write comparison.csv, comparison.md, report.html and
+the figures."""
 
 import sqlite3
 import time
@@ -36,6 +37,10 @@ def write_outputs(comparison, folder, figures=True, between=None):
         f.write(markdown(comparison, summary(comparison, rows, sat)))
     written.append(folder / "comparison.md")
     if figures:
+        between()
+        from ..report.compare import write_compare_report
+
+        written.append(write_compare_report(comparison, rows, folder))
         between()
         written += write_figures(comparison, rows, results, folder, between)
     return rows, written
@@ -169,7 +174,8 @@ def _run(comparison, folder, again, scheduler, workers, resume, figures, out, er
         soft_wrap=True,
     )
     out.print(
-        f"results: {escape(str(folder))}/comparison.md, comparison.csv, {len(written) - 2} figures",
+        f"results: {escape(str(folder))}/comparison.md, comparison.csv"
+        + (f", report.html, {len(written) - 3} figures" if figures else ""),
         highlight=False,
         soft_wrap=True,
     )

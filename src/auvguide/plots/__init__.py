@@ -3,11 +3,12 @@
     from auvguide.plots import run_figures, save_figures, save
     figs = run_figures(result)          # name -> matplotlib Figure (shown inline in a notebook)
     save_figures(result, "out/")        # the PNG files
-    save(figs["attitude"], "a.png")     # one figure, written atomically
+    figs.save("paper/", formats=("pdf", "svg", "png"), dpi=300, titles=False)  # for a paper
+    save(figs["attitude"], "a.pdf")     # one figure, written atomically (format by suffix)
 
 Modules: :mod:`.run` (a run's figures), :mod:`.campaign` (a campaign's),
 :mod:`.decimation` (what long series are drawn with; also used by the HTML report),
-:mod:`.style` (shared look, ``save``). Names are imported on first use, so the
+:mod:`.style` (shared look, ``save``), :mod:`.task` (which set a run gets). Names are imported on first use, so the
 decimation can be used without importing matplotlib.
 """
 
@@ -20,6 +21,8 @@ _PUBLIC = {
     "envelope_indices": "decimation",
     "stride_indices": "decimation",
     "save": "style",
+    "FORMATS": "style",
+    "run_task": "task",
     **dict.fromkeys(
         [
             "FILES",
@@ -33,6 +36,8 @@ _PUBLIC = {
             "run_figures",
             "save_figures",
             "thruster_count",
+            "thruster_names",
+            "wrapped_deg",
             "thrusters_figure",
             "trajectory_figure",
             "track_errors_figure",

@@ -8,29 +8,39 @@ file                  content                                     paper (Case 1 
 trajectory_3d.png     3-D path, waypoints numbered (1-based)      Fig. 2 / Fig. 18
 plan_view.png         north vs east (extra, not in the paper)     --
 position_errors.png   e_x, e_y, e_z; log distance vs 0.1 m        Figs. 3-5 / 19-21
-attitude.png          phi, theta, psi (deg), eta_d dashed         Figs. 6-8 / 22-24
+                      (pose task only)
+track_errors.png      along-, cross-, vertical-track errors (m);  --
+                      log distance vs the switching radius
+                      (path following only, in place of the above)
+attitude.png          phi, theta, psi (deg, wrapped to +-180),    Figs. 6-8 / 22-24
+                      eta_d dashed
 forces.png            F_x, F_y, F_z (earth frame, N)              Figs. 9-11 / 25-27
 moments.png           tau_phi, tau_theta, tau_psi (N m)           Figs. 12-14 / 28-30
 current.png           v_c north/east/down (m/s); only with one    Figs. 15-17
 thrusters.png         each thruster's commanded and actual force  --
                       against its limits (N); only with thrusters
-track_errors.png      cross- and vertical-track errors (m)        --
 crab_angles.png       ALOS's crab-angle estimates, true ones      --
 fins.png              speed, rudder and stern planes, propeller   --
 ====================  ==========================================  ===================
 
-The last three come only with the runs they apply to: the track errors and crab angles with
-path following (ALOS, LOS: the guidance columns), the fins with a fin-steered vehicle (as
-MSS SIMremus100.m's figures). The true crab angles are those of the current on the active
-leg (``auvguide.path_following``).
+Which set a run gets is chosen by its task (``.task``: the guidance mode's registry trait):
+path following (alos, los) shows the track errors of the active leg and the crab angles, the
+pose task the position errors e = eta - eta_d; the fins come with a fin-steered vehicle (as
+MSS SIMremus100.m's figures), the thrusters with a thruster run. The true crab angles are
+those of the current on the active leg (``auvguide.path_following``).
+
+For a paper: ``FigureSet.save(folder, formats=("pdf", "svg", "png"), dpi=300, titles=False)``
+writes every figure in each format, without the title lines above the panels (the page cropped
+to the panels). Titles never cite the paper's figure numbers unless asked (``paper_refs=True``).
 
 Each builder returns a ``matplotlib.figure.Figure`` (no global figure state). Long
 series are drawn decimated (see :mod:`.decimation`); the data are untouched.
 
 Frames: the time series are plotted as stored (NED, z down; e = eta - eta_d, the
-paper's eq. 10). ``paper_frame`` only concerns the vertical axis of the 3-D
-trajectory: with ``paper_frame=True`` it is the paper's z = -depth (so a dive goes
-down the plot), otherwise the NED depth on an inverted axis.
+paper's eq. 10); angles are drawn wrapped to (-180, 180] deg, the line broken where it
+wraps. ``paper_frame`` only concerns the vertical axis of the 3-D trajectory: with
+``paper_frame=True`` it is the height -z (up, as the paper draws it: a dive goes down the
+plot), otherwise the NED z (depth) on an inverted axis; the axis label says which.
 
 The README's Case 1 figure (docs/case1_trajectory.png) is regenerated with::
 
@@ -49,9 +59,12 @@ from matplotlib.ticker import NullLocator
 from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the "3d" projection)
 
 from .decimation import envelope, finite, stride_indices
-from .style import COLORS, DPI, save, scaled, stacked
+from .style import COLORS, DPI, check_formats, save, scaled, stacked
+from .task import PATH, radius_label, run_task
 
 MAX_WP_LABELS = 12  # number at most this many waypoints, else every k-th
+HEIGHT_LABEL = "height $-z$ (m, up; NED $z$ is depth)"
+"""The vertical axis of a 3-D view drawn upward (the runs are NED: z is the depth)."""
 
 # Paper figure numbers per case, by file.
 _PAPER_FIGS = {
@@ -89,8 +102,10 @@ def _case(result):
     return None
 
 
-def _title(result, what, key):
-    ref = _PAPER_FIGS.get(_case(result), {}).get(key)
+def _title(result, what, key, paper_refs=False):
+    """The figure's title: mission, content, how the run ended; the paper's figure numbers only
+    with paper_refs (for a reproduction of the paper's cases)."""
+    ref = _PAPER_FIGS.get(_case(result), {}).get(key) if paper_refs else None
     title = f"{result.mission}: {what}" + (f" (cf. paper {ref})" if ref else "")
     notes = []
     if getattr(result, "message", "finished") != "finished":
@@ -156,12 +171,54 @@ def _hit_note(result):
 # ---------------------------------------------------------------------------- figures
 
 
+def _distance_panel(ax, result, t, fallback=None):
+    """The distance to the active waypoint (log) against the hit radius of the run's task: what
+    the hit test uses, invisible on a linear axis spanning hundreds of metres."""
+    floor = 1e-6
+    wp = np.asarray(result.waypoints, dtype=float)
+    active = np.clip(np.asarray(result.active, dtype=np.int64), 0, max(len(wp) - 1, 0))
+    if len(wp) and len(active) == len(t):
+        diff = np.asarray(result.x[:, :3], dtype=float) - wp[active]
+    elif fallback is not None:
+        diff = np.asarray(fallback, dtype=float)
+    else:
+        diff = np.full((len(t), 3), np.nan)
+    dist = np.sqrt(np.einsum("ij,ij->i", diff, diff))
+    ax.plot(*envelope(t, np.maximum(dist, floor)), lw=1.0, color="tab:purple", label="distance to active waypoint")
+    ax.set_yscale("log")
+    ax.yaxis.set_minor_locator(NullLocator())  # 8 minor ticks a decade cost more than they tell
+    radius = float(result.hit_radius_m)
+    ax.axhline(radius, color="tab:green", lw=1.0, ls="--", label=radius_label(result))
+    idx, times = _hit_times(result)
+    closest = np.asarray(result.closest, dtype=float)[idx]
+    if len(times):
+        # At the hit sample the record already refers to the next waypoint, so mark the
+        # closest approach to the waypoint that was hit (just under the radius).
+        ax.plot(
+            times,
+            np.maximum(np.where(np.isfinite(closest), closest, radius), floor),
+            ls="none",
+            marker="v",
+            ms=4,
+            color="tab:red",
+            label="hit (closest approach)",
+        )
+    good = np.concatenate([dist, closest])
+    good = good[np.isfinite(good) & (good > 0)]
+    if len(good):
+        lo = max(floor, min(good.min(), radius) / 3.0)
+        ax.set_ylim(lo, max(good.max(), radius) * 40.0)  # headroom for the legend
+        ax.axhspan(lo, radius, color="tab:green", alpha=0.12, lw=0)
+    ax.set_ylabel("distance (m, log)")
+    ax.legend(loc="upper right", fontsize=8, ncol=3)
+
+
 def _vertical(z_ned, paper_frame):
     """(values, label) for the vertical position axis."""
     z_ned = np.asarray(z_ned, dtype=float)
     if paper_frame:
-        return -z_ned, "z (m, paper frame: -depth)"
-    return z_ned, "depth z (m, NED, down)"
+        return -z_ned, HEIGHT_LABEL
+    return z_ned, "z (m, NED: depth, down)"
 
 
 def _waypoint_labels(pts, tol=1e-3):
@@ -197,11 +254,12 @@ def _path(result):
     return finite(pos[i]), ends
 
 
-def trajectory_figure(result, paper_frame=True):
+def trajectory_figure(result, paper_frame=True, paper_refs=False):
     """The 3-D trajectory (paper Figs. 2 and 18).
 
-    paper_frame=True: vertical axis z = -depth (the paper's sign); otherwise NED depth
-    on an inverted axis. Either way a dive goes down the plot.
+    paper_frame=True: vertical axis the height -z (the paper's sign); otherwise NED z (depth)
+    on an inverted axis. Either way a dive goes down the plot. paper_refs: cite the paper's
+    figure number in the title (Case 1 and 2).
     """
     pos, (first, last) = _path(result)
     z, zlabel = _vertical(pos[:, 2], paper_frame)
@@ -240,11 +298,11 @@ def trajectory_figure(result, paper_frame=True):
     n = len(wp)
     k = _label_every(n)
     sub = f"{n} waypoints" + ("" if k == 1 else f", every {k}th numbered")
-    fig.suptitle(_title(result, f"3-D trajectory ({sub})", "trajectory"), fontsize=11, y=0.98, va="top")
+    fig.suptitle(_title(result, f"3-D trajectory ({sub})", "trajectory", paper_refs), fontsize=11, y=0.98, va="top")
     return fig
 
 
-def plan_view_figure(result):
+def plan_view_figure(result, paper_refs=False):
     """North vs east (north up, east right), waypoints numbered."""
     pos, (first, last) = _path(result)
     wp = np.asarray(result.waypoints, dtype=float)
@@ -275,11 +333,11 @@ def plan_view_figure(result):
         handlelength=1.6,
         columnspacing=1.0,
     )
-    fig.suptitle(_title(result, "plan view (north up)", "plan"), fontsize=11, y=0.99, va="top")
+    fig.suptitle(_title(result, "plan view (north up)", "plan", paper_refs), fontsize=11, y=0.99, va="top")
     return fig
 
 
-def position_errors_figure(result):
+def position_errors_figure(result, paper_refs=False):
     """e_x, e_y, e_z (m) vs time, and the distance to the active waypoint on a log scale.
 
     e = eta - eta_d as recorded (the paper's eq. 10). The linear panels read like the
@@ -298,46 +356,11 @@ def position_errors_figure(result):
         ax.plot(tk, yk * f, lw=1.1, color=COLORS[k])
         ax.axhline(0.0, color="k", lw=0.5)
         ax.set_ylabel(f"$e_{name}$ ({prefix}m)")
-    ax = axes[3]
-    floor = 1e-6
-    wp = np.asarray(result.waypoints, dtype=float)
-    active = np.clip(np.asarray(result.active, dtype=np.int64), 0, max(len(wp) - 1, 0))
-    if len(wp) and len(active) == len(t):
-        diff = np.asarray(result.x[:, :3], dtype=float) - wp[active]
-    else:
-        diff = e
-    dist = np.sqrt(np.einsum("ij,ij->i", diff, diff))
-    ax.plot(*envelope(t, np.maximum(dist, floor)), lw=1.0, color="tab:purple", label="distance to active waypoint")
-    ax.set_yscale("log")
-    ax.yaxis.set_minor_locator(NullLocator())  # 8 minor ticks a decade cost more than they tell
-    radius = float(result.hit_radius_m)
-    ax.axhline(radius, color="tab:green", lw=1.0, ls="--", label=f"acceptance radius {radius:g} m")
-    idx, times = _hit_times(result)
-    closest = np.asarray(result.closest, dtype=float)[idx]
-    if len(times):
-        # At the hit sample the record already refers to the next waypoint, so mark the
-        # closest approach to the waypoint that was hit (just under the radius).
-        ax.plot(
-            times,
-            np.maximum(np.where(np.isfinite(closest), closest, radius), floor),
-            ls="none",
-            marker="v",
-            ms=4,
-            color="tab:red",
-            label="hit (closest approach)",
-        )
-    good = np.concatenate([dist, closest])
-    good = good[np.isfinite(good) & (good > 0)]
-    if len(good):
-        lo = max(floor, min(good.min(), radius) / 3.0)
-        ax.set_ylim(lo, max(good.max(), radius) * 40.0)  # headroom for the legend
-        ax.axhspan(lo, radius, color="tab:green", alpha=0.12, lw=0)
-    ax.set_ylabel("distance (m, log)")
-    ax.legend(loc="upper right", fontsize=8, ncol=3)
+    _distance_panel(axes[3], result, t, e)
     _mark_hits(axes, result)
     _time_limits(axes, t)
     fig.suptitle(
-        _title(result, r"position errors $e = \eta - \eta_d$ (NED)", "errors") + "\n" + _hit_note(result),
+        _title(result, r"position errors $e = \eta - \eta_d$ (NED)", "errors", paper_refs) + "\n" + _hit_note(result),
         fontsize=11,
         y=0.99,
         va="top",
@@ -345,28 +368,43 @@ def position_errors_figure(result):
     return fig
 
 
-def attitude_figure(result):
+def wrapped_deg(t, angle):
+    """(t, angle in deg wrapped to (-180, 180]) with a NaN sample inserted wherever the wrapped
+    angle jumps by more than 180 deg, so a drawn line breaks there instead of crossing the panel.
+
+    angle: rad, as recorded (unwrapped or not); t: the times of its samples.
+    """
+    t = np.asarray(t, dtype=float)
+    a = np.degrees(_wrap(np.asarray(angle, dtype=float)))
+    jumps = np.flatnonzero(np.abs(np.diff(a)) > 180.0) + 1
+    if not len(jumps):
+        return t, a
+    return np.insert(t, jumps, np.nan), np.insert(a, jumps, np.nan)
+
+
+def attitude_figure(result, paper_refs=False):
     """phi, theta, psi (deg) vs time, the desired values (eta_d) dashed.
 
-    psi is drawn unwrapped (continuous) and psi_d on the same branch, so a vehicle that
-    circles (Case 2) shows a steady drift rather than +-180 deg jumps.
+    Every angle is drawn wrapped to (-180, 180] deg (``wrapped_deg``), so a vehicle that circles
+    (Case 2) keeps roll and pitch readable instead of a yaw drifting to thousands of degrees.
     """
     t = np.asarray(result.t, dtype=float)
     ang = np.array(result.x[:, 3:6], dtype=float)
     des = np.array(result.eta_d[:, 3:6], dtype=float)
     psi = ang[:, 2]
     ok = np.isfinite(psi)
-    psi[ok] = np.unwrap(psi[ok])
+    psi[ok] = np.unwrap(psi[ok])  # continuous for the decimation; wrapped again when drawn
     des[:, 2] = psi + _wrap(des[:, 2] - psi)
-    names = (r"roll $\phi$ ({}deg)", r"pitch $\theta$ ({}deg, + nose up)", r"yaw $\psi$ ({}deg, unwrapped)")
+    names = (r"roll $\phi$ ({}deg)", r"pitch $\theta$ ({}deg, + nose up)", r"yaw $\psi$ ({}deg)")
     fig, axes = stacked(3)
     for k, ax in enumerate(axes):
-        (ta, a), (td, d) = envelope(t, ang[:, k]), envelope(t, des[:, k])
-        a, d = np.degrees(a), np.degrees(d)
-        f, prefix = scaled(a, d)
+        (ta, a), (td, d) = (wrapped_deg(*envelope(t, y[:, k])) for y in (ang, des))
+        f, prefix = scaled(a, d) if k < 2 else (1.0, "")
         ax.plot(ta, a * f, lw=1.2, color=COLORS[k])
         ax.plot(td, d * f, lw=1.0, ls="--", color="k")
         ax.set_ylabel(names[k].format(prefix))
+    axes[2].set_ylim(-190.0, 190.0)
+    axes[2].set_yticks([-180, -90, 0, 90, 180])
     # One legend for all panels, above them (loc="best" is slow on long lines and may
     # still cover data).
     fig.legend(
@@ -381,11 +419,16 @@ def attitude_figure(result):
     )
     _mark_hits(axes, result)
     _time_limits(axes, t)
-    fig.suptitle(_title(result, "attitude", "attitude") + "\n" + _hit_note(result), fontsize=11, y=0.99, va="top")
+    fig.suptitle(
+        _title(result, "attitude (wrapped to \u00b1180\u00b0)", "attitude", paper_refs) + "\n" + _hit_note(result),
+        fontsize=11,
+        y=0.99,
+        va="top",
+    )
     return fig
 
 
-def _three(result, data, labels, what, key):
+def _three(result, data, labels, what, key, paper_refs=False):
     t = np.asarray(result.t, dtype=float)
     data = np.asarray(data, dtype=float)
     fig, axes = stacked(3)
@@ -397,33 +440,35 @@ def _three(result, data, labels, what, key):
         ax.set_ylabel(labels[k].format(prefix))
     _mark_hits(axes, result)
     _time_limits(axes, t)
-    fig.suptitle(_title(result, what, key) + "\n" + _hit_note(result), fontsize=11, y=0.99, va="top")
+    fig.suptitle(_title(result, what, key, paper_refs) + "\n" + _hit_note(result), fontsize=11, y=0.99, va="top")
     return fig
 
 
-def forces_figure(result):
+def forces_figure(result, paper_refs=False):
     """F_x, F_y, F_z (N, earth frame: tau_eta[:, :3]) vs time."""
     return _three(
         result,
         result.tau_eta[:, :3],
         ("$F_x$ ({}N, north)", "$F_y$ ({}N, east)", "$F_z$ ({}N, down)"),
-        "control forces, earth frame",
+        "control forces, earth frame (NED)",
         "forces",
+        paper_refs,
     )
 
 
-def moments_figure(result):
+def moments_figure(result, paper_refs=False):
     """tau_phi, tau_theta, tau_psi (N m, tau_eta[:, 3:]) vs time."""
     return _three(
         result,
         result.tau_eta[:, 3:],
         (r"$\tau_\phi$ ({}N m)", r"$\tau_\theta$ ({}N m)", r"$\tau_\psi$ ({}N m)"),
-        "applied moments, earth frame",
+        "applied moments, earth frame (NED)",
         "moments",
+        paper_refs,
     )
 
 
-def current_figure(result):
+def current_figure(result, paper_refs=False):
     """Current velocity components in {n} (m/s) vs time."""
     return _three(
         result,
@@ -431,6 +476,7 @@ def current_figure(result):
         ("$v_c$ north ({}m/s)", "$v_c$ east ({}m/s)", "$v_c$ down ({}m/s)"),
         f"ocean current ({result.current_model})",
         "current",
+        paper_refs,
     )
 
 
@@ -443,41 +489,114 @@ def thruster_count(result):
     return n
 
 
-def thrusters_figure(result):
-    """Each thruster's commanded (dashed) and actual (solid) force, N, vs time, one panel
-    per thruster, with its forward and reverse limits (dotted) when the result has them."""
+def thruster_names(result):
+    """The thrusters' names as the vehicle file gives them (``thrusters[k].name``, e.g. RexROV 2's
+    thruster_0 .. thruster_5), in the recorded order; "thruster k" (1-based) when the vehicle
+    file cannot be read here (a run folder from elsewhere)."""
+    from ..errors import InputError
+    from ..vehicles.loader import load_vehicle
+
+    n = thruster_count(result)
+    settings = getattr(result, "settings", None) or {}
+    try:
+        vehicle = load_vehicle(settings.get("vehicle") or result.vehicle)
+        names = [str(name) for name in vehicle.thrusters.names]
+    except (InputError, OSError, AttributeError, TypeError):
+        names = []
+    return names if len(names) == n else [f"thruster {i + 1}" for i in range(n)]
+
+
+def saturated_intervals(t, force, bounds, tol=1e-6, gap=None):
+    """[(start, end)] of the times a thruster's actual force was at one of its limits (within
+    tol relative to the limit), intervals closer than gap merged (default: 1/2000 of the run)."""
+    t = np.asarray(t, dtype=float)
+    f = np.asarray(force, dtype=float)
+    lo, hi = bounds
+    at = np.zeros(len(f), dtype=bool)
+    for b in (lo, hi):
+        if b is not None and np.isfinite(b) and b != 0.0:
+            at |= np.abs(f - b) <= tol * abs(b)
+    if not at.any():
+        return []
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], at.astype(np.int8), [0]])))
+    starts, ends = edges[::2], edges[1::2] - 1
+    if gap is None:
+        gap = (t[-1] - t[0]) / 2000.0 if len(t) > 1 else 0.0
+    out = []
+    for a, b in zip(t[starts], t[ends]):
+        if out and a - out[-1][1] <= gap:
+            out[-1] = (out[-1][0], b)
+        else:
+            out.append((a, b))
+    return out
+
+
+def thrusters_figure(result, paper_refs=False):
+    """Each thruster's commanded (black, dashed, drawn on top) and actual (colour) force, N, vs
+    time, one panel per thruster named as in the vehicle file; its reverse and forward limits
+    dotted and labelled with their values, the intervals at a limit shaded."""
     n = thruster_count(result)
     if n == 0:
         raise ValueError(f"{result.mission}: the run recorded no thruster forces (actuator model not thrusters)")
     t = np.asarray(result.t, dtype=float)
     column = {name: k for k, name in enumerate(result.actuator_columns)}
     data = np.asarray(result.actuators, dtype=float)
-    fig, axes = stacked(n, height=1.15)
+    names = thruster_names(result)
+    fig, axes = stacked(n, height=1.3)
+    fig.subplots_adjust(right=1 - 0.95 / 8.0)  # room for the limits' values on the right
+    shaded = False
     for i, ax in enumerate(axes):
-        (tc, fc), (ta, fa) = (envelope(t, data[:, column[f"f{i + 1}{kind}_N"]]) for kind in ("_cmd", ""))
-        ax.plot(tc, fc, lw=0.9, ls="--", color="k")
-        ax.plot(ta, fa, lw=1.1, color=COLORS[i % len(COLORS)])
+        actual = data[:, column[f"f{i + 1}_N"]]
+        (tc, fc), (ta, fa) = envelope(t, data[:, column[f"f{i + 1}_cmd_N"]]), envelope(t, actual)
+        ax.plot(ta, fa, lw=1.6, color=COLORS[i % len(COLORS)], zorder=2)
+        ax.plot(tc, fc, lw=0.9, ls="--", color="k", zorder=3)
         bounds = result.actuator_limits.get(f"thruster_{i + 1}")
         if bounds is not None:
             for b in bounds:
-                ax.axhline(b, color="tab:red", lw=0.8, ls=":")
-        ax.set_ylabel(f"$f_{{{i + 1}}}$ (N)", fontsize=8)
+                if b is None or not np.isfinite(b):
+                    continue
+                ax.axhline(b, color="tab:red", lw=0.8, ls=":", zorder=1)
+                ax.annotate(
+                    f"{b:+.4g} N",
+                    (1.0, b),
+                    xycoords=("axes fraction", "data"),
+                    xytext=(3, 0),
+                    textcoords="offset points",
+                    va="center",
+                    fontsize=7,
+                    color="tab:red",
+                    annotation_clip=False,
+                )
+            finite_bounds = [b for b in bounds if b is not None and np.isfinite(b)]
+            if finite_bounds:
+                top, bottom = (
+                    max(finite_bounds + [np.nanmax(fa, initial=0.0)]),
+                    min(finite_bounds + [np.nanmin(fa, initial=0.0)]),
+                )
+                pad = 0.12 * (top - bottom or 1.0)
+                ax.set_ylim(bottom - pad, top + pad)
+            for a, b in saturated_intervals(t, actual, bounds):
+                ax.axvspan(a, b, color="tab:red", alpha=0.15, lw=0, zorder=0)
+                shaded = True
+        ax.set_ylabel(f"{names[i]}\n(N)", fontsize=8)
         ax.tick_params(labelsize=7)
-    fig.legend(
-        handles=[
-            Line2D([], [], color="0.3", lw=1.1, label="actual"),
-            Line2D([], [], color="k", lw=0.9, ls="--", label="commanded"),
-            Line2D([], [], color="tab:red", lw=0.8, ls=":", label="limits"),
-        ],
-        loc="upper right",
-        bbox_to_anchor=(0.975, 0.995),
-        fontsize=7,
-        ncol=1,
-    )
+    handles = [
+        Line2D([], [], color="0.3", lw=1.6, label="actual"),
+        Line2D([], [], color="k", lw=0.9, ls="--", label="commanded"),
+        Line2D([], [], color="tab:red", lw=0.8, ls=":", label="limits"),
+    ]
+    if shaded:
+        from matplotlib.patches import Patch
+
+        handles.append(Patch(color="tab:red", alpha=0.15, lw=0, label="at a limit"))
+    fig.legend(handles=handles, loc="upper right", bbox_to_anchor=(0.975, 0.995), fontsize=7, ncol=2)
     _mark_hits(axes, result)
     _time_limits(axes, t)
     fig.suptitle(
-        _title(result, "thruster forces", "thrusters") + "\n" + _hit_note(result), fontsize=11, y=0.99, va="top"
+        _title(result, "thruster forces", "thrusters", paper_refs) + "\n" + _hit_note(result),
+        fontsize=11,
+        y=0.99,
+        va="top",
     )
     return fig
 
@@ -490,7 +609,7 @@ def _actuator(result, name):
     return np.asarray(result.actuators[:, list(result.actuator_columns).index(name)], dtype=float)
 
 
-def _panels(result, series, labels, what, legend=True):
+def _panels(result, series, labels, what, legend=True, paper_refs=False, axes_hook=None):
     """Stacked panels; series[k] is a list of (y, label, style) drawn over t."""
     t = np.asarray(result.t, dtype=float)
     fig, axes = stacked(len(series))
@@ -502,23 +621,40 @@ def _panels(result, series, labels, what, legend=True):
         ax.set_ylabel(ylabel)
         if legend and len(lines) > 1:
             ax.legend(loc="upper right", fontsize=8)
+    if axes_hook is not None:
+        axes_hook(axes)
     _mark_hits(axes, result)
     _time_limits(axes, t)
-    fig.suptitle(_title(result, what, None) + "\n" + _hit_note(result), fontsize=11, y=0.99, va="top")
+    fig.suptitle(_title(result, what, None, paper_refs) + "\n" + _hit_note(result), fontsize=11, y=0.99, va="top")
     return fig
 
 
-def track_errors_figure(result):
-    """Cross-track y_e and vertical-track z_e (m) of the active leg (ALOS, LOS)."""
-    return _panels(
-        result,
-        [[(_guidance(result, "y_e_m"), "$y_e$", {})], [(_guidance(result, "z_e_m"), "$z_e$", {})]],
-        ("cross-track $y_e$ (m)", "vertical-track $z_e$ (m)"),
-        "path-following errors",
+def track_errors_figure(result, paper_refs=False):
+    """Along-, cross- and vertical-track errors x_e, y_e, z_e (m) of the active leg, as the
+    path-following guidance records them (core/guidance/alos.py), and the distance to the active
+    waypoint on a log scale against the switching radius (path following: ALOS, LOS)."""
+    t = np.asarray(result.t, dtype=float)
+    names = (("x_e_m", "along-track $x_e$"), ("y_e_m", "cross-track $y_e$"), ("z_e_m", "vertical-track $z_e$"))
+    fig, axes = stacked(4, height=1.9)
+    for k, (ax, (column, label)) in enumerate(zip(axes[:3], names)):
+        tk, yk = envelope(t, _guidance(result, column))
+        f, prefix = scaled(yk)
+        ax.plot(tk, yk * f, lw=1.1, color=COLORS[k])
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_ylabel(f"{label} ({prefix}m)")
+    _distance_panel(axes[3], result, t)
+    _mark_hits(axes, result)
+    _time_limits(axes, t)
+    fig.suptitle(
+        _title(result, "path-following errors of the active leg", "errors", paper_refs) + "\n" + _hit_note(result),
+        fontsize=11,
+        y=0.99,
+        va="top",
     )
+    return fig
 
 
-def crab_angles_figure(result):
+def crab_angles_figure(result, paper_refs=False):
     """ALOS's crab-angle estimates against the true crab angles of the current (deg)."""
     from ..path_following import true_crab_angles
 
@@ -538,10 +674,11 @@ def crab_angles_figure(result):
         ],
         ("vertical crab angle (deg)", "horizontal crab angle (deg)"),
         "crab angles",
+        paper_refs=paper_refs,
     )
 
 
-def fins_figure(result):
+def fins_figure(result, paper_refs=False):
     """Speed over ground and through the water, rudder and stern-plane angles (deg), propeller (rpm)."""
     from ..core import rotation_matrix
 
@@ -570,6 +707,7 @@ def fins_figure(result):
         ],
         ("speed (m/s)", "rudder (deg)", "stern planes (deg)", "propeller (rpm)"),
         "speed, fins and propeller",
+        paper_refs=paper_refs,
     )
 
 
@@ -577,23 +715,28 @@ FILES = {
     "trajectory_3d": trajectory_figure,
     "plan_view": plan_view_figure,
     "position_errors": position_errors_figure,
+    "track_errors": track_errors_figure,
     "attitude": attitude_figure,
     "forces": forces_figure,
     "moments": moments_figure,
     "current": current_figure,
     "thrusters": thrusters_figure,
-    "track_errors": track_errors_figure,
     "crab_angles": crab_angles_figure,
     "fins": fins_figure,
 }
 
 
+_PATH_ONLY = ("track_errors", "crab_angles")
+_POSE_ONLY = ("position_errors",)
+
+
 def _applies(name, result):
-    """Whether the figure name applies to the run (the module docstring's table)."""
+    """Whether the figure name applies to the run (the module docstring's table): the error
+    figures by the run's task (``task.run_task``), the others by what the run had."""
+    if name in _PATH_ONLY or name in _POSE_ONLY:
+        return (run_task(result) == PATH) == (name in _PATH_ONLY)
     if name == "current":
         return result.current_model != "none"
-    if name in ("track_errors", "crab_angles"):
-        return "y_e_m" in list(getattr(result, "guidance_columns", []))
     if name == "fins":
         return "delta_r_rad" in list(result.actuator_columns)
     if name == "thrusters":
@@ -604,11 +747,42 @@ def _applies(name, result):
 class FigureSet(dict):
     """Figures by name (file stem). In a notebook the set shows as the images themselves."""
 
-    def save(self, folder, dpi=DPI):
-        """Write every figure as folder/<name>.png (folder created if needed); return the Paths."""
+    def save(self, folder, formats=("png",), dpi=DPI, titles=True):
+        """Write every figure as folder/<name>.<format> for each format (folder created if needed).
+
+        Parameters
+        ----------
+        folder : str or Path
+            Where the files go.
+        formats : sequence of str or str
+            Any of "png", "pdf", "svg" (or one comma-separated string, "pdf,svg").
+        dpi : float
+            Resolution of the PNGs (and of raster parts of the vector files), dots per inch.
+        titles : bool
+            False leaves out the title lines above the panels (a paper's caption says it) and
+            crops the page to what is drawn.
+
+        Returns
+        -------
+        list of Path
+            The written files, figure by figure, in the order of formats.
+        """
+        formats = check_formats(formats)
         folder = Path(folder)
         folder.mkdir(parents=True, exist_ok=True)
-        return [save(fig, folder / f"{name}.png", dpi) for name, fig in self.items()]
+        written = []
+        for name, fig in self.items():
+            title = getattr(fig, "_suptitle", None)
+            shown = title.get_visible() if title is not None else False
+            if title is not None and not titles:
+                title.set_visible(False)
+            try:
+                for fmt in formats:
+                    written.append(save(fig, folder / f"{name}.{fmt}", dpi, tight=not titles))
+            finally:
+                if title is not None:
+                    title.set_visible(shown)
+        return written
 
     def _repr_html_(self):
         import base64
@@ -626,12 +800,21 @@ class FigureSet(dict):
         return "".join(parts)
 
 
-def run_figures(result, paper_frame=True, names=None):
+def run_figures(result, paper_frame=True, names=None, paper_refs=False):
     """The run's figures as a FigureSet, name -> Figure, in the order of the table above.
 
-    names: a subset of FILES' keys (default: those that apply: "current" only when the run
-    had a current, "thrusters" only when it recorded thruster forces, the path-following and
-    fin figures only for such runs). paper_frame: see trajectory_figure.
+    Parameters
+    ----------
+    result : Result
+        A run with its time series.
+    paper_frame : bool
+        The 3-D trajectory's vertical axis: the height -z (True) or NED z (see trajectory_figure).
+    names : list of str, optional
+        A subset of FILES' keys (default: those that apply: chosen by the run's task, path
+        following or pose; "current" only when the run had a current, "thrusters" only when it
+        recorded thruster forces, the fin figure only for a fin-steered run).
+    paper_refs : bool
+        Cite the paper's figure numbers in the titles of Case 1 and 2 (default: no).
     """
     if names is None:
         names = [n for n in FILES if _applies(n, result)]
@@ -645,21 +828,30 @@ def run_figures(result, paper_frame=True, names=None):
     gc.disable()
     try:
         return FigureSet(
-            (n, FILES[n](result, paper_frame=paper_frame) if n == "trajectory_3d" else FILES[n](result)) for n in names
+            (
+                n,
+                FILES[n](result, paper_frame=paper_frame, paper_refs=paper_refs)
+                if n == "trajectory_3d"
+                else FILES[n](result, paper_refs=paper_refs),
+            )
+            for n in names
         )
     finally:
         if was_enabled:
             gc.enable()
 
 
-def save_figures(result, folder, paper_frame=True):
-    """Write the run's PNG figures into folder (created if needed); return their Paths."""
+def save_figures(result, folder, paper_frame=True, formats=("png",), dpi=DPI, titles=True, paper_refs=False):
+    """Write the run's figures into folder (created if needed); return their Paths.
+
+    formats, dpi, titles: as FigureSet.save; paper_frame, paper_refs: as run_figures."""
     folder = Path(folder)
+    formats = check_formats(formats)
     folder.mkdir(parents=True, exist_ok=True)
     was_enabled = gc.isenabled()
     gc.disable()
     try:
-        return run_figures(result, paper_frame).save(folder)
+        return run_figures(result, paper_frame, paper_refs=paper_refs).save(folder, formats, dpi, titles)
     finally:
         if was_enabled:
             gc.enable()

@@ -1,7 +1,8 @@
-"""Shared look of the figures and the one way they are written (PNG, atomically)."""
+"""Shared look of the figures and the one way they are written (PNG, PDF or SVG, atomically)."""
 
 from pathlib import Path
 
+import matplotlib
 import numpy as np
 from matplotlib.figure import Figure
 
@@ -9,13 +10,45 @@ from ..io import atomic_file
 
 DPI = 120
 COLORS = ("tab:blue", "tab:orange", "tab:green")
+FORMATS = ("png", "pdf", "svg")
+"""The formats a figure is written in: raster PNG, vector PDF and SVG."""
 
 
-def save(fig, path, dpi=DPI):
-    """Write fig to path as PNG through a temporary file renamed into place. Returns the Path."""
+def check_formats(formats):
+    """The formats as a tuple of lower-case names; ValueError naming the first unknown one."""
+    if isinstance(formats, str):
+        formats = [f for f in formats.split(",")]
+    out = tuple(str(f).strip().lower().lstrip(".") for f in formats)
+    for f in out:
+        if f not in FORMATS:
+            raise ValueError(f"unknown figure format {f!r} (known: {', '.join(FORMATS)})")
+    if not out:
+        raise ValueError(f"no figure format given (known: {', '.join(FORMATS)})")
+    return out
+
+
+def save(fig, path, dpi=DPI, tight=False):
+    """Write fig to path (PNG, PDF or SVG, by the suffix) through a temporary file renamed into
+    place. Returns the Path.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    path : str or Path
+        The file; its suffix (.png, .pdf, .svg) chooses the format.
+    dpi : float
+        Resolution of PNGs and of any raster part of a vector file (dots per inch).
+    tight : bool
+        Crop the page to what is drawn (used when the title above the panels is left out).
+    """
     path = Path(path)
-    with atomic_file(path, "wb") as f:
-        fig.savefig(f, format="png", dpi=dpi)
+    fmt = check_formats([path.suffix or ".png"])[0]
+    extra = dict(bbox_inches="tight", pad_inches=0.04) if tight else {}
+    # text stays text in the vector formats (TrueType in PDF), so a journal's editor can change it
+    with matplotlib.rc_context({"pdf.fonttype": 42, "svg.fonttype": "none"}):
+        with atomic_file(path, "wb") as f:
+            fig.savefig(f, format=fmt, dpi=dpi, **extra)
     return path
 
 

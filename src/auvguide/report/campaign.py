@@ -14,7 +14,7 @@ import numpy as np
 from ..campaign.statistics import DIVERGED, METRICS, metric_values, summarize
 from ..campaign.store import load_rows
 from ..io import atomic_file
-from .page import numbers, table, write_page
+from .page import grid, numbers, table, write_page
 
 
 def _fmt(v, spec=".4g"):
@@ -50,12 +50,15 @@ def _hover(row):
 
 def _figures(rows, report):
 
-    drawn = [r for r in rows if r["status"] != DIVERGED]
+    drawn = [r for r in rows if r["status"] not in DIVERGED]
     left_out = len(rows) - len(drawn)
+    cols = 3 if len(METRICS) > 4 else 2
+    n_rows = -(-len(METRICS) // cols)
+    cells = grid(len(METRICS), cols, gap_x=0.07, gap_y=0.22 / max(n_rows - 1, 1) if n_rows > 1 else 0.0)
     hist, layout = (
         [],
         dict(
-            height=560,
+            height=60 + 290 * n_rows,
             margin=dict(l=60, r=20, t=40, b=50),
             showlegend=False,
             title=dict(
@@ -77,15 +80,13 @@ def _figures(rows, report):
                 marker=dict(color="#1f77b4"),
             )
         )
-        col_, row_ = k % 2, k // 2
+        x_domain, y_domain = cells[k]
         layout[f"xaxis{ax}"] = dict(
-            domain=[0.55 * col_, 0.55 * col_ + 0.45],
+            domain=x_domain,
             anchor=f"y{ax}",
-            title=dict(text=f"{label} ({unit}), {pop} runs, n = {values.size}"),
+            title=dict(text=f"{label} ({unit}), {pop} runs, n = {values.size}", font=dict(size=11)),
         )
-        layout[f"yaxis{ax}"] = dict(
-            domain=[0.58 * (1 - row_), 0.58 * (1 - row_) + 0.38], anchor=f"x{ax}", title=dict(text="runs")
-        )
+        layout[f"yaxis{ax}"] = dict(domain=y_domain, anchor=f"x{ax}", title=dict(text="runs"))
     runs = []
     for ok, name, color, symbol in ((True, "success", "#1f77b4", "circle"), (False, "failure", "#d62728", "x")):
         sel = [r for r in drawn if bool(r["success"]) == ok and r.get("max_tracking_error_m") is not None]

@@ -48,6 +48,27 @@ def numbers(a, decimals):
     return [v if np.isfinite(v) else None for v in a.tolist()]
 
 
+def grid(n, cols, gap_x=0.08, gap_y=0.1):
+    """Domains of n panels in a grid of cols columns, row by row from the top: [(x domain,
+    y domain)], every one inside [0, 1] and none overlapping another (gaps in paper fractions,
+    shrunk when there are many rows)."""
+    if n <= 0:
+        return []
+    cols = max(1, min(cols, n))
+    rows = -(-n // cols)
+    gap_y = min(gap_y, 0.5 / rows) if rows > 1 else 0.0
+    gap_x = gap_x if cols > 1 else 0.0
+    w = (1.0 - gap_x * (cols - 1)) / cols
+    h = (1.0 - gap_y * (rows - 1)) / rows
+    out = []
+    for k in range(n):
+        r, c = divmod(k, cols)
+        x0 = c * (w + gap_x)
+        top = 1.0 - r * (h + gap_y)
+        out.append(([round(x0, 6), round(min(x0 + w, 1.0), 6)], [round(max(top - h, 0.0), 6), round(top, 6)]))
+    return out
+
+
 def to_json(value):
     """JSON safe to put inside a <script> element."""
     return json.dumps(value, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")

@@ -1,12 +1,16 @@
 """The interactive report of one run: ``report.html``, one self-contained file.
 
-A rotatable 3-D trajectory (waypoints numbered 1-based, their acceptance spheres, the
-waypoint legs and the reference eta_d), a time slider and a play button that move
-the vehicle (a body drawn with its attitude, enlarged to be seen) and its trail along
-the path, linked time plots (position error, attitude, forces, moments: zoom one and
-all follow; a cursor marks the slider's time; a click on them moves the slider), the
-waypoint table and the summary. Vertical axis of the 3-D view: z = -depth (a dive goes
-down the plot), as in the PNG trajectory.
+A rotatable 3-D trajectory (the start and the waypoints numbered 1-based, the spheres of
+their hit radius: the acceptance radius of the pose task, the switching radius of path
+following; the legs and the reference eta_d), framed so that the whole path, the start and
+every waypoint are in view; a time slider and a play button that move the vehicle (a body
+drawn with its attitude, enlarged to be seen) and its trail along the path; linked time plots
+(zoom one and all follow; a cursor marks the slider's time; a click on them moves the
+slider): the position error (pose task) or the along-, cross- and vertical-track errors (path
+following: chosen by the guidance mode's task, ``plots.task``), the attitude wrapped to
++-180 deg, forces, moments and, for a thruster run, each thruster's force (named as in the
+vehicle file) against its limits; the waypoint table and the summary. Vertical axis of the
+3-D view: the height -z (a dive goes down the plot), as in the PNG trajectory.
 
 Sizes: the embedded series are decimated (min/max envelope per time bucket for the
 time plots, evenly spaced samples for the path and the vehicle's motion), so a long
@@ -22,12 +26,17 @@ import numpy as np
 
 from ..core import metrics, rotation_matrix
 from ..plots.decimation import envelope_indices, stride_indices
-from .page import numbers, table, write_page
+from ..plots.task import PATH, radius_label, run_task
+from .page import grid, numbers, table, write_page
 
 PATH_POINTS = 2000  # samples of the drawn path
 MOTION_POINTS = 1500  # samples the slider steps through
 SERIES_POINTS = 1600  # points per time series (min/max envelope)
 VEHICLE_SCALE = 0.06  # drawn body length / largest extent of the scene
+FOVY = np.pi / 4.0  # the 3-D view's vertical field of view (Plotly's, gl-plot3d's default)
+MIN_ASPECT = 0.2  # flattest side of the 3-D box, relative to its longest
+VIEW_DIRECTION = np.array([-1.5, -2.0, 1.3])  # where the camera looks from (scene box units)
+HEIGHT_TITLE = "height −z (m, up; NED z is depth)"
 
 _COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c")
 _THRUSTER_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22")
@@ -104,6 +113,34 @@ def _line3d(pts, name, **style):
     )
 
 
+def scene_frame(points, margin=0.06):
+    """(axis ranges, aspect ratio, camera eye) of a 3-D view that shows every point.
+
+    points: (n, 3) in display coordinates (north, east, height). The ranges are the points'
+    bounds plus a margin; the box keeps the true proportions except that no side is flatter
+    than MIN_ASPECT of the longest. The scene box spans +-aspect/2 around the centre the camera
+    looks at, so its bounding sphere has radius |aspect| / 2; the eye is put along
+    VIEW_DIRECTION at the distance where that sphere fits the vertical field of view FOVY.
+    """
+    p = np.asarray(points, dtype=float).reshape(-1, 3)
+    p = p[np.isfinite(p).all(axis=1)]
+    if not len(p):
+        p = np.zeros((1, 3))
+    lo, hi = p.min(axis=0), p.max(axis=0)
+    span = np.maximum(hi - lo, 0.0)
+    size = max(float(span.max()), 1.0)
+    pad = margin * size
+    lo, hi = lo - pad, hi + pad
+    side = np.maximum(hi - lo, MIN_ASPECT * (size + 2 * pad))
+    centre = 0.5 * (lo + hi)
+    lo, hi = centre - side / 2, centre + side / 2
+    aspect = side / side.max()
+    distance = 1.05 * (0.5 * float(np.linalg.norm(aspect))) / np.sin(FOVY / 2.0)
+    eye = VIEW_DIRECTION / np.linalg.norm(VIEW_DIRECTION) * distance
+    ranges = [[float(a), float(b)] for a, b in zip(lo, hi)]
+    return ranges, [float(a) for a in aspect], [float(e) for e in eye]
+
+
 def trajectory_figure(result, verts, tris):
     """Plotly JSON of the 3-D scene; returns (figure, index of the trail, index of the vehicle).
 
@@ -117,10 +154,14 @@ def trajectory_figure(result, verts, tris):
     i = stride_indices(len(pos), PATH_POINTS)
     radius = float(result.hit_radius_m)
     hit = np.asarray(result.hit)
-    sv, sf = _spheres(_display(wp), radius)
+    sv, sf = _spheres(_display(wp), radius if np.isfinite(radius) else 0.0)
     w = _display(wp)
+    finite = pos[np.isfinite(pos).all(axis=1)]
+    start = finite[0] if len(finite) else (wp[0] if len(wp) else np.zeros(3))
+    legs = np.vstack([start, wp])
+    what = "switching circles" if run_task(result) == PATH else "acceptance spheres"
     traces = [
-        _line3d(wp, "waypoint legs", line=dict(color="#888", width=2, dash="dash")),
+        _line3d(legs, "legs (start, waypoints)", line=dict(color="#888", width=2, dash="dash")),
         _line3d(
             np.asarray(result.eta_d[:, :3])[i],
             "reference \u03b7<sub>d</sub>",
@@ -130,7 +171,7 @@ def trajectory_figure(result, verts, tris):
         _line3d(pos[i], "AUV path", line=dict(color="#1f77b4", width=4)),
         dict(
             type="mesh3d",
-            name=f"acceptance spheres (r = {radius:g} m)",
+            name=f"{what} (r = {radius:g} m)",
             showlegend=True,
             x=numbers(sv[:, 0], 4),
             y=numbers(sv[:, 1], 4),
@@ -160,6 +201,19 @@ def trajectory_figure(result, verts, tris):
             ],
             hoverinfo="text",
         ),
+        dict(
+            type="scatter3d",
+            mode="markers+text",
+            name="start",
+            x=[round(float(start[0]), 3)],
+            y=[round(float(start[1]), 3)],
+            z=[round(float(-start[2]), 3)],
+            text=["start"],
+            textposition="bottom center",
+            marker=dict(size=5, color="#2ca02c", symbol="diamond"),
+            hovertext=[f"start ({start[0]:.2f}, {start[1]:.2f}, {start[2]:.2f}) m NED"],
+            hoverinfo="text",
+        ),
         dict(type="scatter3d", mode="lines", name="trail", x=[], y=[], z=[], line=dict(color="#d62728", width=6)),
         dict(
             type="mesh3d",
@@ -177,17 +231,20 @@ def trajectory_figure(result, verts, tris):
             hoverinfo="skip",
         ),
     ]
+    ranges, aspect, eye = scene_frame(np.vstack([_display(finite), _display(legs)]))
     layout = dict(
         height=620,
         margin=dict(l=0, r=0, t=30, b=0),
-        legend=dict(x=0, y=1),
+        legend=dict(x=0, y=1, bgcolor="rgba(255,255,255,0.6)"),
         title=dict(text="3-D trajectory (drag to rotate, scroll to zoom)", font=dict(size=14)),
         scene=dict(
-            aspectmode="data",
-            xaxis=dict(title=dict(text="x (m, north)")),
-            yaxis=dict(title=dict(text="y (m, east)")),
-            zaxis=dict(title=dict(text="z (m, -depth)")),
-            camera=dict(eye=dict(x=-1.5, y=-2.0, z=1.3)),
+            domain=dict(x=[0.18, 1.0], y=[0.0, 1.0]),  # the legend on the left, beside the scene
+            aspectmode="manual",
+            aspectratio=dict(zip("xyz", aspect)),
+            xaxis=dict(title=dict(text="x (m, north)"), range=ranges[0]),
+            yaxis=dict(title=dict(text="y (m, east)"), range=ranges[1]),
+            zaxis=dict(title=dict(text=HEIGHT_TITLE), range=ranges[2]),
+            camera=dict(eye=dict(zip("xyz", eye)), center=dict(x=0, y=0, z=0)),
         ),
         uirevision="keep",
     )
@@ -213,14 +270,29 @@ def _series_trace(t, y, name, row, color, dash=None, decimals=4):
 
 
 def _thruster_forces(result):
-    """[(actual force of thruster i, its name)] of a thruster run (empty otherwise)."""
+    """[(actual force of thruster i, its name in the vehicle file)] of a thruster run (empty
+    otherwise)."""
+    from ..plots.run import thruster_count, thruster_names
+
+    n = thruster_count(result)
+    if not n:
+        return []
     column = {name: k for k, name in enumerate(result.actuator_columns)}
     data = np.asarray(result.actuators, dtype=float)
-    forces, i = [], 1
-    while f"f{i}_N" in column:
-        forces.append((data[:, column[f"f{i}_N"]], f"f<sub>{i}</sub>"))
-        i += 1
-    return forces
+    return [(data[:, column[f"f{i + 1}_N"]], name) for i, name in enumerate(thruster_names(result))]
+
+
+def _wrapped_deg(angle):
+    """Angle (rad) in deg wrapped to (-180, 180], NaN (a break in the line) at the sample after
+    each wrap, so a line never crosses the panel."""
+    a = np.degrees(np.pi - np.mod(np.pi - np.asarray(angle, dtype=float), 2.0 * np.pi))
+    jumps = np.flatnonzero(np.abs(np.diff(a)) > 180.0) + 1
+    a[jumps] = np.nan
+    return a
+
+
+def _guidance_column(result, name):
+    return np.asarray(result.guidance[:, list(result.guidance_columns).index(name)], dtype=float)
 
 
 def series_figure(result):
@@ -228,17 +300,23 @@ def series_figure(result):
     each thruster's actual force and the thrust limits (dotted) for a thruster run."""
     t = np.asarray(result.t, dtype=float)
     e = np.asarray(result.e, dtype=float)
-    ang = np.degrees(np.array(result.x[:, 3:6], dtype=float))
-    des = np.degrees(np.array(result.eta_d[:, 3:6], dtype=float))
-    psi = ang[:, 2]
-    ok = np.isfinite(psi)
-    psi[ok] = np.degrees(np.unwrap(np.radians(psi[ok])))
-    des[:, 2] = psi + (180.0 - np.mod(180.0 - (des[:, 2] - psi), 360.0))  # psi_d on psi's branch
+    ang = np.column_stack([_wrapped_deg(result.x[:, 3 + k]) for k in range(3)])
+    des = np.column_stack([_wrapped_deg(result.eta_d[:, 3 + k]) for k in range(3)])
     tau = np.asarray(result.tau_eta, dtype=float)
+    if run_task(result) == PATH:
+        errors = (
+            "track error of the active leg (m)",
+            [
+                (_guidance_column(result, f"{a}_e_m"), f"{a}<sub>e</sub> ({what})", None)
+                for a, what in zip("xyz", ("along", "cross", "vertical"))
+            ],
+        )
+    else:
+        errors = ("position error e (m)", [(e[:, k], f"e<sub>{a}</sub>", None) for k, a in enumerate("xyz")])
     panels = [
-        ("position error e (m)", [(e[:, k], f"e<sub>{a}</sub>", None) for k, a in enumerate("xyz")]),
+        errors,
         (
-            "attitude (deg)",
+            "attitude (deg, ±180)",
             [(ang[:, k], a, None) for k, a in enumerate(("\u03c6", "\u03b8", "\u03c8"))]
             + [(des[:, k], a + "<sub>d</sub>", "dash") for k, a in enumerate(("\u03c6", "\u03b8", "\u03c8"))],
         ),
@@ -263,16 +341,13 @@ def series_figure(result):
         ),
     )
     n = len(panels)
-    gap = 0.04
-    height = (1.0 - gap * (n - 1)) / n
+    cells = grid(n, 1, gap_y=0.04)
     for row, (label, series) in enumerate(panels, start=1):
         for k, (y, name, dash) in enumerate(series):
             colors = _THRUSTER_COLORS if row == 5 else _COLORS
             traces.append(_series_trace(t, y, name, row, colors[k % len(colors)], dash, 3 if row > 2 else 5))
-        top = 1.0 - (row - 1) * (height + gap)
-        layout[f"yaxis{row if row > 1 else ''}"] = dict(
-            domain=[top - height, top], title=dict(text=label), zeroline=True
-        )
+        layout[f"yaxis{row if row > 1 else ''}"] = dict(domain=cells[row - 1][1], title=dict(text=label), zeroline=True)
+    layout["yaxis2"].update(range=[-190, 190], tickvals=[-180, -90, 0, 90, 180])
     layout["xaxis"] = dict(title=dict(text="time t (s)"), anchor=f"y{n}")
     hits = np.asarray(result.hit_time, dtype=float)
     cursor = dict(type="line", xref="x", yref="paper", x0=0, x1=0, y0=0, y1=1, line=dict(color="#d62728", width=1.5))
@@ -295,6 +370,20 @@ def series_figure(result):
         for b in limits
     ]
     layout["shapes"] = [cursor] + marks + bounds
+    layout["annotations"] = [
+        dict(
+            xref="x domain",
+            yref="y5",
+            x=1.0,
+            y=b,
+            xanchor="right",
+            yanchor="bottom",
+            text=f"limit {b:+.4g} N",
+            showarrow=False,
+            font=dict(size=10, color="#d62728"),
+        )
+        for b in limits
+    ]
     return dict(data=traces, layout=layout)
 
 
@@ -454,7 +543,8 @@ def write_report(result, folder):
 <option value="30" selected>30\u00d7</option><option value="100">100\u00d7</option></select></label>
 <input id="time" type="range" min="0" max="0" value="0" step="1"><span id="time-label"></span></div>
 <div class="note">The vehicle is drawn {length:.3g} m long so it can be seen; its position and attitude
-are the simulated ones. Waypoints are numbered from 1.</div>
+are the simulated ones. Waypoints are numbered from 1; the spheres around them show the
+{html.escape(radius_label(result))}.</div>
 <div id="series"></div>
 <div class="row"><div><h2>Waypoints</h2>{waypoints}</div><div><h2>Summary</h2>{summary}</div></div>
 <details><summary>mission settings</summary><pre>{settings}</pre></details>
