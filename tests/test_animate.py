@@ -52,7 +52,7 @@ def test_gif_has_the_frames_and_duration_asked_for(run_dir):
     assert len(frames) == n
     assert durations == [1000 // fps] * n  # n / fps seconds in all
     assert f"{n} frames" in r.stdout and f"{n / fps:.1f} s" in r.stdout
-    assert frames[0].shape == (480, 640, 3)
+    assert frames[0].shape == (540, 960, 3)  # 16:9, for a slide
     # the vehicle moves and the clock runs: consecutive frames differ
     assert all(np.abs(a - b).mean() > 0.01 for a, b in zip(frames[:-1], frames[1:]))
 

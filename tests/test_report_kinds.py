@@ -123,8 +123,19 @@ def test_camera_frames_the_start_and_every_waypoint(run_reports):
         spans = np.array([hi - lo for lo, hi in ranges])
         np.testing.assert_allclose(aspect, spans / spans.max(), rtol=1e-6)  # true proportions
         eye = np.array([scene["camera"]["eye"][a] for a in "xyz"])
-        radius = 0.5 * np.linalg.norm(aspect)
-        assert np.linalg.norm(eye) * math.sin(run_report.FOVY / 2) >= radius
+        assert scene["camera"]["center"] == {"x": 0, "y": 0, "z": 0}
+        # every corner of the box in a perspective view of Plotly's field of view (pi/4 high)
+        forward = -eye / np.linalg.norm(eye)
+        right = np.cross(forward, [0, 0, 1.0])
+        right /= np.linalg.norm(right)
+        up = np.cross(right, forward)
+        corners = np.array([[a, b, c] for a in (-1, 1) for b in (-1, 1) for c in (-1, 1)]) * aspect / 2 - eye
+        depth = corners @ forward
+        assert (depth > 0).all()
+        assert (np.abs(corners @ up) / depth < math.tan(math.pi / 8)).all(), kind
+        assert (np.abs(corners @ right) / depth < 1.3 * math.tan(math.pi / 8)).all(), kind
+        # and not from afar: a camera 30 % nearer would cut a corner off
+        assert not run_report.view_fits(0.7 * eye, aspect, fill=1.0), kind
 
 
 def test_campaign_report_panels(browser, tmp_path):  # noqa: F811

@@ -475,6 +475,7 @@ def animate(
         None, "--speed", help="Simulated seconds per second of animation (default: the run in about 15 s)."
     ),
     fps: int = typer.Option(15, "--fps", min=1, max=60, help="Frames per second."),
+    follow: bool = typer.Option(False, "--follow", help="The camera follows the vehicle (default: the whole scene)."),
 ):
     """Animate a run: the vehicle with its attitude moving along its path, waypoints, trail, time."""
     from .animate import SUFFIXES, frame_count
@@ -506,7 +507,7 @@ def animate(
             def progress(done, total):
                 bar.update(task, completed=done, total=total)
 
-            info = make_animation(result, target, speed=speed, fps=fps, progress=progress)
+            info = make_animation(result, target, speed=speed, fps=fps, progress=progress, follow=follow)
     except InputError as e:
         fail_input(e)
     except OSError as e:

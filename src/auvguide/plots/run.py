@@ -630,11 +630,16 @@ def _panels(result, series, labels, what, legend=True, paper_refs=False, axes_ho
 
 
 def track_errors_figure(result, paper_refs=False):
-    """Along-, cross- and vertical-track errors x_e, y_e, z_e (m) of the active leg, as the
-    path-following guidance records them (core/guidance/alos.py), and the distance to the active
-    waypoint on a log scale against the switching radius (path following: ALOS, LOS)."""
+    """Along-track position x_e (from the leg's start) and cross- and vertical-track errors y_e,
+    z_e (m) of the active leg, as the path-following guidance records them
+    (core/guidance/alos.py), and the distance to the active waypoint on a log scale against the
+    switching radius (path following: ALOS, LOS)."""
     t = np.asarray(result.t, dtype=float)
-    names = (("x_e_m", "along-track $x_e$"), ("y_e_m", "cross-track $y_e$"), ("z_e_m", "vertical-track $z_e$"))
+    names = (
+        ("x_e_m", "along-track $x_e$\n"),  # the progress along the leg, from its start
+        ("y_e_m", "cross-track $y_e$\n"),
+        ("z_e_m", "vertical-track $z_e$\n"),
+    )
     fig, axes = stacked(4, height=1.9)
     for k, (ax, (column, label)) in enumerate(zip(axes[:3], names)):
         tk, yk = envelope(t, _guidance(result, column))

@@ -6,7 +6,7 @@ following; the legs and the reference eta_d), framed so that the whole path, the
 every waypoint are in view; a time slider and a play button that move the vehicle (a body
 drawn with its attitude, enlarged to be seen) and its trail along the path; linked time plots
 (zoom one and all follow; a cursor marks the slider's time; a click on them moves the
-slider): the position error (pose task) or the along-, cross- and vertical-track errors (path
+slider): the position error (pose task) or the cross- and vertical-track errors (path
 following: chosen by the guidance mode's task, ``plots.task``), the attitude wrapped to
 +-180 deg, forces, moments and, for a thruster run, each thruster's force (named as in the
 vehicle file) against its limits; the waypoint table and the summary. Vertical axis of the
@@ -35,6 +35,7 @@ SERIES_POINTS = 1600  # points per time series (min/max envelope)
 VEHICLE_SCALE = 0.06  # drawn body length / largest extent of the scene
 FOVY = np.pi / 4.0  # the 3-D view's vertical field of view (Plotly's, gl-plot3d's default)
 MIN_ASPECT = 0.2  # flattest side of the 3-D box, relative to its longest
+VIEWPORT_ASPECT = 1.3  # width / height of the 3-D view (at least; the page is wider)
 VIEW_DIRECTION = np.array([-1.5, -2.0, 1.3])  # where the camera looks from (scene box units)
 HEIGHT_TITLE = "height −z (m, up; NED z is depth)"
 
@@ -113,30 +114,52 @@ def _line3d(pts, name, **style):
     )
 
 
+def view_fits(eye, aspect, fovy=FOVY, viewport=VIEWPORT_ASPECT, fill=0.92):
+    """Whether every corner of the scene box (+-aspect/2 about the origin) is in view of a camera
+    at eye looking at the origin, z up, with vertical field of view fovy, the viewport `viewport`
+    times as wide as high, the corners within `fill` of the half-widths."""
+    eye = np.asarray(eye, dtype=float)
+    forward = -eye / np.linalg.norm(eye)
+    right = np.cross(forward, [0.0, 0.0, 1.0])
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    half = 0.5 * np.asarray(aspect, dtype=float)
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * half - eye
+    depth = corners @ forward
+    if (depth <= 0).any():
+        return False
+    tan = np.tan(fovy / 2.0) * fill
+    return bool(
+        (np.abs(corners @ up) / depth <= tan).all() and (np.abs(corners @ right) / depth <= tan * viewport).all()
+    )
+
+
 def scene_frame(points, margin=0.06):
     """(axis ranges, aspect ratio, camera eye) of a 3-D view that shows every point.
 
     points: (n, 3) in display coordinates (north, east, height). The ranges are the points'
     bounds plus a margin; the box keeps the true proportions except that no side is flatter
     than MIN_ASPECT of the longest. The scene box spans +-aspect/2 around the centre the camera
-    looks at, so its bounding sphere has radius |aspect| / 2; the eye is put along
-    VIEW_DIRECTION at the distance where that sphere fits the vertical field of view FOVY.
+    looks at; the eye is put along VIEW_DIRECTION at the nearest distance (to 2 %) from which
+    every corner of the box is in view (``view_fits``).
     """
     p = np.asarray(points, dtype=float).reshape(-1, 3)
     p = p[np.isfinite(p).all(axis=1)]
     if not len(p):
         p = np.zeros((1, 3))
     lo, hi = p.min(axis=0), p.max(axis=0)
-    span = np.maximum(hi - lo, 0.0)
-    size = max(float(span.max()), 1.0)
+    size = max(float(np.max(hi - lo)), 1.0)
     pad = margin * size
     lo, hi = lo - pad, hi + pad
     side = np.maximum(hi - lo, MIN_ASPECT * (size + 2 * pad))
     centre = 0.5 * (lo + hi)
     lo, hi = centre - side / 2, centre + side / 2
     aspect = side / side.max()
-    distance = 1.05 * (0.5 * float(np.linalg.norm(aspect))) / np.sin(FOVY / 2.0)
-    eye = VIEW_DIRECTION / np.linalg.norm(VIEW_DIRECTION) * distance
+    direction = VIEW_DIRECTION / np.linalg.norm(VIEW_DIRECTION)
+    distance = 0.5
+    while not view_fits(direction * distance, aspect) and distance < 50.0:
+        distance *= 1.02
+    eye = direction * distance
     ranges = [[float(a), float(b)] for a, b in zip(lo, hi)]
     return ranges, [float(a) for a in aspect], [float(e) for e in eye]
 
@@ -304,11 +327,11 @@ def series_figure(result):
     des = np.column_stack([_wrapped_deg(result.eta_d[:, 3 + k]) for k in range(3)])
     tau = np.asarray(result.tau_eta, dtype=float)
     if run_task(result) == PATH:
-        errors = (
+        errors = (  # the along-track x_e is the progress along the leg, not an error: left out
             "track error of the active leg (m)",
             [
-                (_guidance_column(result, f"{a}_e_m"), f"{a}<sub>e</sub> ({what})", None)
-                for a, what in zip("xyz", ("along", "cross", "vertical"))
+                (_guidance_column(result, f"{a}_e_m"), f"{a}<sub>e</sub> ({what}-track)", None)
+                for a, what in zip("yz", ("cross", "vertical"))
             ],
         )
     else:

@@ -1,0 +1,98 @@
+"""An animation worth a slide: GIF frame timing as the command says it (also at 15 fps, which
+a GIF's hundredths of a second cannot hold frame by frame), a progress total from the start, the
+vehicle large with its body axes drawn, a follow camera, waypoint labels that avoid each other,
+a z-axis title in the picture."""
+
+import numpy as np
+import pytest
+from PIL import Image
+from typer.testing import CliRunner
+
+import auvguide as ag
+from auvguide import animate as anim
+from auvguide.cli import app
+from runs_for_figures import pose_run
+
+
+@pytest.fixture(scope="module")
+def run():
+    return pose_run()
+
+
+def durations(path):
+    with Image.open(path) as im:
+        out = []
+        for k in range(im.n_frames):
+            im.seek(k)
+            out.append(im.info["duration"])
+    return out
+
+
+def test_gif_lasts_what_the_command_says_at_15_fps(run, tmp_path):
+    folder = run.save(tmp_path / "run")
+    r = CliRunner().invoke(app, ["animate", str(folder), "--fps", "15", "--speed", "20"])
+    assert r.exit_code == 0, r.output
+    n = int(np.ceil((run.t[-1] - run.t[0]) * 15 / 20)) + 1
+    d = durations(folder / "animation.gif")
+    assert len(d) == n
+    assert abs(sum(d) - 1000 * n / 15) <= 5  # the whole to the hundredth of a second
+    assert set(d) <= {60, 70}
+    starts = np.concatenate([[0], np.cumsum(d)[:-1]])
+    assert np.abs(starts - 1000 * np.arange(n) / 15).max() <= 5  # every frame on time
+    assert f"{n} frames, {n / 15:.1f} s at 15 fps" in r.stdout
+    assert anim.gif_durations_ms(3, 10) == [100, 100, 100]
+
+
+def test_progress_total_from_the_first_call(run, tmp_path):
+    calls = []
+    movie = anim.animate(run, tmp_path / "a.gif", speed=40.0, fps=5, progress=lambda d, n: calls.append((d, n)))
+    assert calls[0] == (0, movie.frames) and calls[-1] == (movie.frames, movie.frames)
+    assert [d for d, _ in calls] == list(range(movie.frames + 1))
+
+
+def test_the_scene_is_readable(run):
+    t, x = np.asarray(run.t), np.asarray(run.x)
+    fig, ax, labels, update = anim._build(run, t, x, follow=False)
+    update(len(t) // 2, float(t[len(t) // 2]))
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    figure_box = fig.bbox
+    # the z axis has a title, inside the picture
+    z = ax.zaxis.label
+    assert z.get_text() and "height" in z.get_text()
+    zb = z.get_window_extent(renderer)
+    assert zb.x0 >= 0 and zb.x1 <= figure_box.x1 and zb.y0 >= 0 and zb.y1 <= figure_box.y1
+    # the vehicle is large: its hull spans tens of pixels
+    body = [c for c in ax.collections if c.__class__.__name__ == "Poly3DCollection"][0]
+    hull = np.vstack([p for p in body.get_paths() for p in [p.vertices]])
+    hull_px = ax.transData.transform(hull)
+    assert np.ptp(hull_px[:, 0]) > 40 or np.ptp(hull_px[:, 1]) > 40
+    # the body axes: three lines from the vehicle's position, along the columns of R(Theta)
+    i = len(t) // 2
+    R = ag.core.rotation_matrix(*x[i, 3:6])
+    tips = []
+    for line in ax.get_lines()[-3:]:
+        xs, ys, zs = line.get_data_3d()
+        np.testing.assert_allclose([xs[0], ys[0], -zs[0]], x[i, :3])
+        tips.append(np.array([xs[1], ys[1], -zs[1]]) - x[i, :3])
+    tips = np.array(tips).T
+    np.testing.assert_allclose(tips / np.linalg.norm(tips, axis=0), R, atol=1e-9)
+    # the waypoint labels cover no other ("1", "2", "3" of a short case 1, 1 and 2 close together)
+    boxes = [lab.get_window_extent(renderer) for lab in labels]
+    assert len(boxes) == 3
+    for a in range(len(boxes)):
+        for b in range(a + 1, len(boxes)):
+            assert not boxes[a].overlaps(boxes[b]), (labels[a].get_text(), labels[b].get_text())
+
+
+def test_follow_camera(run, tmp_path):
+    movie = anim.animate(run, tmp_path / "f.gif", speed=40.0, fps=5, follow=True)
+    t, x = np.asarray(run.t), np.asarray(run.x)
+    fig, ax, _, update = anim._build(run, t, x, follow=True)
+    i = len(t) - 1
+    update(i, float(t[i]))
+    for lim, c in zip((ax.get_xlim(), ax.get_ylim(), ax.get_zlim()), (x[i, 0], x[i, 1], -x[i, 2])):
+        assert lim[0] < c < lim[1] and abs(0.5 * (lim[0] + lim[1]) - c) < 1e-6
+    assert len(durations(tmp_path / "f.gif")) == movie.frames
+    r = CliRunner().invoke(app, ["animate", str(run.save(tmp_path / "run")), "--follow", "--speed", "40"])
+    assert r.exit_code == 0, r.output
