@@ -96,3 +96,29 @@ def test_follow_camera(run, tmp_path):
     assert len(durations(tmp_path / "f.gif")) == movie.frames
     r = CliRunner().invoke(app, ["animate", str(run.save(tmp_path / "run")), "--follow", "--speed", "40"])
     assert r.exit_code == 0, r.output
+
+
+def test_the_vehicle_is_drawn_wherever_it_is(run):
+    """Everywhere along the path (the scene's corners too) the body shows: its orange pixels are
+    in the frame, none clipped away by the 3-D axes' square box. The path: Case 1's square of
+    waypoints, gone through at even speed."""
+    import dataclasses
+
+    wp = np.array([[0, 0, 0], [20, 20, 30], [120, 280, 30], [280, 280, 30], [280, 20, 30], [20, 20, 30]], float)
+    n = len(run.t)
+    s = np.linspace(0.0, len(wp) - 1, n)
+    x = run.x.copy()
+    for k in range(3):
+        x[:, k] = np.interp(s, np.arange(len(wp)), wp[:, k])
+    square = dataclasses.replace(
+        run, x=x, waypoints=wp, hit_time=np.linspace(0, run.t[-1], len(wp)), closest=np.zeros(len(wp))
+    )
+    t = np.asarray(run.t)
+    fig, ax, labels, update = anim._build(square, t, x, follow=False)
+    for corner in range(len(wp)):
+        i = int(np.argmin(np.abs(s - corner)))
+        update(i, float(t[i]))
+        rgb = anim._rgb(fig).astype(int)
+        orange = np.all(np.abs(rgb - [255, 140, 0]) < 40, axis=2)  # darkorange, the body's faces
+        assert orange.sum() > 60, (corner, orange.sum())
+    assert [lab.get_text() for lab in labels] == ["1", "2, 6", "3", "4", "5"]

@@ -38,7 +38,7 @@ TARGET_S = 15.0  # default length of the animation, s
 MAX_FRAMES = 3000
 PATH_POINTS = 2000  # samples of the drawn path and trail
 SUFFIXES = (".gif", ".mp4")
-BODY_SCALE = 0.1  # drawn body length / largest extent of the scene
+BODY_SCALE = 0.12  # drawn body length / largest extent of the scene
 FOLLOW_WINDOW = 0.3  # follow camera: the window's side / largest extent of the scene
 LABEL_OFFSETS_PT = ((6, 6), (6, -12), (-14, 6), (-14, -12), (10, -3), (-20, -3), (-3, 10), (-3, -16))
 """Where a waypoint's number may go relative to it (points), tried in turn until it covers no
@@ -195,14 +195,16 @@ def _build(result, t, x, follow):
     ax.scatter([x[0, 0]], [x[0, 1]], up([x[0, 2]]), color="tab:green", marker="^", s=40, depthshade=False)
     groups = _label_groups(wp, 0.02 * span)
     labels = [
-        ax.annotate(text, (0, 0), xytext=(6, 6), textcoords="offset points", fontsize=9, color="darkred")
+        ax.annotate(
+            text, (0, 0), xytext=(6, 6), textcoords="offset points", fontsize=9, color="darkred", annotation_clip=False
+        )
         for _, text in groups
     ]
     box = np.maximum(hi - lo, 0.15 * span)  # true proportions, no side flatter than 15 %
     if follow:
         half = 0.5 * FOLLOW_WINDOW * span
         box = np.array([1.0, 1.0, 0.6])
-    ax.set_box_aspect(tuple(box), zoom=1.0 if follow else 1.4 - 0.3 * box[2] / box.max())
+    ax.set_box_aspect(tuple(box), zoom=1.0 if follow else 1.3 - 0.3 * box[2] / box.max())
     ax.set_xlabel("x (m, north)", fontsize=9, labelpad=6)
     ax.set_ylabel("y (m, east)", fontsize=9, labelpad=6)
     ax.set_zlabel(HEIGHT_TITLE, fontsize=9, labelpad=4)
@@ -235,6 +237,10 @@ def _build(result, t, x, follow):
         ha="right",
     )
     fig.text(0.98, 0.91, f"vehicle drawn {length:.3g} m long", fontsize=8, ha="right", color="0.4")
+    # A 3-D axes keeps a square box inside the figure; the scene (zoomed) reaches beyond it, so
+    # nothing is clipped to that box (the figure's edge clips).
+    for artist in [*ax.collections, *ax.get_lines()]:
+        artist.set_clip_on(False)
     fig.canvas.draw()
     place_labels(fig, ax, labels, [p for p, _ in groups])
 
@@ -243,6 +249,10 @@ def _build(result, t, x, follow):
             limits(x[i, :3])
             fig.canvas.draw()  # the projection the labels are placed in
             place_labels(fig, ax, labels, [p for p, _ in groups])
+            lo3 = np.array([ax.get_xlim()[0], ax.get_ylim()[0], -ax.get_zlim()[1]])
+            hi3 = np.array([ax.get_xlim()[1], ax.get_ylim()[1], -ax.get_zlim()[0]])
+            for text, (p, _) in zip(labels, groups):  # only the waypoints in the window
+                text.set_visible(bool(np.all((p >= lo3) & (p <= hi3))))
         behind = np.append(drawn[: np.searchsorted(drawn, i)], i)
         trail.set_data_3d(x[behind, 0], x[behind, 1], up(x[behind, 2]))
         R = rotation_matrix(*x[i, 3:6])
