@@ -157,3 +157,25 @@ def test_command_line_writes_paper_figures(tmp_path):
     bad = CliRunner().invoke(app, ["run", str(mission), "--out", str(tmp_path / "bad"), "--formats", "jpg"])
     assert bad.exit_code == 2 and "--formats" in bad.stderr and len(bad.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "bad").exists()
+
+
+def test_compare_box_plot_marks_an_entry_that_failed_every_seed():
+    from auvguide.compare.spec import load_comparison
+    from auvguide.plots.compare import BOX_METRICS, box_figure
+    from test_report_kinds import _rows
+
+    comparison = load_comparison("baselines", seeds=3)
+    rows = _rows(comparison, failing="pid")
+    for r in rows:
+        if r["entry"] == "pid":
+            r["rms_cross_track_m"] = None  # no value at all for the failing entry in one panel
+    fig = box_figure(comparison, rows, comparison.missions[0], "exact")
+    j = list(comparison.spec.entries).index("pid") + 1
+    names = [m for m, _ in BOX_METRICS]
+    for ax, metric in zip(fig.axes, names):
+        crosses = [
+            ln for ln in ax.get_lines() if ln.get_marker() == "x" and list(ln.get_xdata()) == [j] * len(ln.get_xdata())
+        ]
+        assert crosses, metric  # a marker for the failed entry in every panel
+        if metric == "rms_cross_track_m":
+            assert any(t.get_text() == "no value (3/3 failed)" for t in ax.texts)

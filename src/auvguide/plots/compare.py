@@ -158,6 +158,33 @@ def overlay_figures(comparison, results, mission, setting):
     return plan, path3d, xt
 
 
+def _mark_failures(ax, rows, entries, metric):
+    """Red crosses at the failed runs' values over an entry's box; an entry with no finite value
+    gets a red cross at the panel's foot and "no value (k/n failed)", so an entry that failed
+    every seed is never a blank column."""
+    from matplotlib.transforms import blended_transform_factory
+
+    foot = blended_transform_factory(ax.transData, ax.transAxes)
+    for j, entry in enumerate(entries, start=1):
+        runs = [r for r in rows if r["entry"] == entry]
+        values = [r[metric] for r in runs if r[metric] is not None and np.isfinite(r[metric])]
+        bad = [r[metric] for r in runs if not r["success"] and r[metric] is not None and np.isfinite(r[metric])]
+        if bad:
+            ax.plot([j] * len(bad), bad, ls="none", marker="x", ms=7, color="tab:red", zorder=4)
+        if not values:
+            failed = sum(not r["success"] for r in runs)
+            ax.plot([j], [0.08], transform=foot, ls="none", marker="x", ms=9, color="tab:red", zorder=4)
+            ax.text(
+                j,
+                0.16,
+                f"no value ({failed}/{len(runs)} failed)" if failed else "no value",
+                transform=foot,
+                ha="center",
+                fontsize=7,
+                color="tab:red",
+            )
+
+
 def box_figure(comparison, rows, mission, setting):
     """Box plots over the seeds of the table's metrics, one box per entry (None with one seed)."""
     mine = [r for r in rows if r["mission"] == mission and r["setting"] == setting]
@@ -172,6 +199,7 @@ def box_figure(comparison, rows, mission, setting):
             for e in entries
         ]
         ax.boxplot([d if d else [np.nan] for d in data], tick_labels=[comparison.label(e) for e in entries])
+        _mark_failures(ax, mine, entries, metric)
         ax.set_ylabel(label, fontsize=8)
         ax.tick_params(axis="x", labelsize=7, rotation=15)
         ax.grid(True, axis="y", lw=0.4, alpha=0.5)
