@@ -122,3 +122,18 @@ def test_the_vehicle_is_drawn_wherever_it_is(run):
         orange = np.all(np.abs(rgb - [255, 140, 0]) < 40, axis=2)  # darkorange, the body's faces
         assert orange.sum() > 60, (corner, orange.sum())
     assert [lab.get_text() for lab in labels] == ["1", "2, 6", "3", "4", "5"]
+    # no number covers another, nor a waypoint's marker or the start's
+    from matplotlib.transforms import Bbox
+    from mpl_toolkits.mplot3d import proj3d
+
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    boxes = [lab.get_window_extent(renderer) for lab in labels]
+    for a in range(len(boxes)):
+        for b in range(a + 1, len(boxes)):
+            assert not boxes[a].overlaps(boxes[b]), (labels[a].get_text(), labels[b].get_text())
+    for p in np.vstack([wp, x[:1, :3]]):
+        x2, y2, _ = proj3d.proj_transform(p[0], p[1], -p[2], ax.get_proj())
+        cx, cy = ax.transData.transform((x2, y2))
+        marker = Bbox([[cx - 4, cy - 4], [cx + 4, cy + 4]])
+        assert not any(box.overlaps(marker) for box in boxes), p

@@ -141,26 +141,41 @@ def _label_groups(wp, tol):
     return [(p, ", ".join(map(str, ks))) for p, ks in groups]
 
 
-def place_labels(fig, ax, labels, points3d):
-    """Move the 2-D annotations `labels` next to their 3-D points (display coordinates of the
-    current view), each to the first offset of LABEL_OFFSETS_PT where it overlaps no label placed
-    before it (and, failing all, the one that overlaps least)."""
+def _area(box, others):
+    """Area (px^2) box shares with the boxes `others`."""
+    return sum(
+        max(0.0, min(box.x1, b.x1) - max(box.x0, b.x0)) * max(0.0, min(box.y1, b.y1) - max(box.y0, b.y0))
+        for b in others
+    )
+
+
+def place_labels(fig, ax, labels, points3d, markers3d=(), marker_px=5.0):
+    """Move the 2-D annotations `labels` next to their 3-D points (NED; display coordinates of the
+    current view), each to the first offset of LABEL_OFFSETS_PT where it covers no label placed
+    before it and no marker (the points `markers3d`, each a square of 2 marker_px), failing all
+    to the offset that covers least. Returns the labels' boxes (px)."""
+    from matplotlib.transforms import Bbox
     from mpl_toolkits.mplot3d import proj3d
 
     renderer = fig.canvas.get_renderer()
-    placed = []
     proj = ax.get_proj()
-    for text, p in zip(labels, points3d):
+
+    def projected(p):
         x2, y2, _ = proj3d.proj_transform(p[0], p[1], -p[2], proj)
-        text.xy = (x2, y2)
+        return x2, y2
+
+    marks = []
+    for p in markers3d:
+        cx, cy = ax.transData.transform(projected(p))
+        marks.append(Bbox([[cx - marker_px, cy - marker_px], [cx + marker_px, cy + marker_px]]))
+    placed = []
+    for text, p in zip(labels, points3d):
+        text.xy = projected(p)
         best, best_overlap = None, None
         for off in LABEL_OFFSETS_PT:
             text.set_position(off)
             box = text.get_window_extent(renderer).expanded(1.08, 1.15)
-            overlap = sum(
-                max(0.0, min(box.x1, b.x1) - max(box.x0, b.x0)) * max(0.0, min(box.y1, b.y1) - max(box.y0, b.y0))
-                for b in placed
-            )
+            overlap = _area(box, placed) + _area(box, marks)
             if best_overlap is None or overlap < best_overlap:
                 best, best_overlap = off, overlap
             if overlap == 0.0:
@@ -242,13 +257,14 @@ def _build(result, t, x, follow):
     for artist in [*ax.collections, *ax.get_lines()]:
         artist.set_clip_on(False)
     fig.canvas.draw()
-    place_labels(fig, ax, labels, [p for p, _ in groups])
+    marks = np.vstack([wp, x[:1, :3]])  # the waypoints and the start
+    place_labels(fig, ax, labels, [p for p, _ in groups], marks)
 
     def update(i, time):
         if follow:
             limits(x[i, :3])
             fig.canvas.draw()  # the projection the labels are placed in
-            place_labels(fig, ax, labels, [p for p, _ in groups])
+            place_labels(fig, ax, labels, [p for p, _ in groups], marks)
             lo3 = np.array([ax.get_xlim()[0], ax.get_ylim()[0], -ax.get_zlim()[1]])
             hi3 = np.array([ax.get_xlim()[1], ax.get_ylim()[1], -ax.get_zlim()[0]])
             for text, (p, _) in zip(labels, groups):  # only the waypoints in the window
