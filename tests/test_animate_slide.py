@@ -11,6 +11,7 @@ from typer.testing import CliRunner
 import auvguide as ag
 from auvguide import animate as anim
 from auvguide.cli import app
+from auvguide.plots import task as plots_task
 from runs_for_figures import pose_run
 
 
@@ -47,6 +48,8 @@ def test_progress_total_from_the_first_call(run, tmp_path):
     calls = []
     movie = anim.animate(run, tmp_path / "a.gif", speed=40.0, fps=5, progress=lambda d, n: calls.append((d, n)))
     assert calls[0] == (0, movie.frames) and calls[-1] == (movie.frames, movie.frames)
+    assert anim.planned_frames(run, 40.0, 5) == movie.frames  # the command line's bar total, before drawing
+    assert anim.planned_frames(run, None, 2) == anim.animate(run, tmp_path / "b.gif", fps=2).frames
     assert [d for d, _ in calls] == list(range(movie.frames + 1))
 
 
@@ -59,7 +62,7 @@ def test_the_scene_is_readable(run):
     figure_box = fig.bbox
     # the z axis has a title, inside the picture
     z = ax.zaxis.label
-    assert z.get_text() and "height" in z.get_text()
+    assert z.get_text() == plots_task.height_label(run) and "paper frame" in z.get_text()  # case1: z up
     zb = z.get_window_extent(renderer)
     assert zb.x0 >= 0 and zb.x1 <= figure_box.x1 and zb.y0 >= 0 and zb.y1 <= figure_box.y1
     # the vehicle is large: its hull spans tens of pixels

@@ -179,3 +179,18 @@ def test_compare_box_plot_marks_an_entry_that_failed_every_seed():
         assert crosses, metric  # a marker for the failed entry in every panel
         if metric == "rms_cross_track_m":
             assert any(t.get_text() == "no value (3/3 failed)" for t in ax.texts)
+
+
+def test_vertical_axis_is_labelled_in_the_missions_frame(pose):
+    """case1's file is in the paper frame (z up); remus100-alos's in NED (z down): its 3-D views
+    say height -z of NED, never "paper frame"."""
+    from auvguide.report.run import body_mesh, trajectory_figure
+
+    ned = path_run()
+    assert pose.settings["frame"] == "paper" and ned.settings["frame"] == "ned"
+    z = plots.trajectory_figure(ned).axes[0].get_zlabel()
+    assert "paper" not in z and "height" in z and "NED" in z
+    assert "paper frame" in plots.trajectory_figure(pose).axes[0].get_zlabel()
+    v, f = body_mesh(1.0)
+    title = trajectory_figure(ned, v, f)[0]["layout"]["scene"]["zaxis"]["title"]["text"]
+    assert "paper" not in title and "height" in title

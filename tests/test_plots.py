@@ -79,10 +79,10 @@ def test_paper_frame_puts_the_dive_downward(case1):
         "paper.png": plots.trajectory_figure(case1, paper_frame=True),
         "ned.png": plots.trajectory_figure(case1, paper_frame=False),
     }
-    # paper frame: the height -z, so the 30 m deep waypoints sit at -30 on a normal axis; the
-    # label says so in the frame the run used (NED), never "paper frame"
+    # upward: -z, so the 30 m deep waypoints sit at -30 on a normal axis; case1's file is in the
+    # paper frame (z up), and the label says so
     ax = figs["paper.png"].axes[0]
-    assert "height" in ax.get_zlabel() and "NED" in ax.get_zlabel() and "paper" not in ax.get_zlabel()
+    assert "paper frame: up" in ax.get_zlabel()
     lo, hi = ax.get_zlim3d()
     assert lo < -29 and hi > -1 and lo < hi
     path_line = [line for line in ax.get_lines() if line.get_label() == "AUV path"][0]

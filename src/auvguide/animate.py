@@ -30,6 +30,7 @@ import numpy as np
 from .core import rotation_matrix
 from .errors import InputError
 from .plots.decimation import stride_indices
+from .plots.task import height_label
 from .report.run import body_mesh, scene_span
 
 DPI = 100
@@ -43,7 +44,6 @@ FOLLOW_WINDOW = 0.3  # follow camera: the window's side / largest extent of the 
 LABEL_OFFSETS_PT = ((6, 6), (6, -12), (-14, 6), (-14, -12), (10, -3), (-20, -3), (-3, 10), (-3, -16))
 """Where a waypoint's number may go relative to it (points), tried in turn until it covers no
 other label."""
-HEIGHT_TITLE = "height \u2212z (m, up)"
 
 
 @dataclass(frozen=True)
@@ -69,6 +69,25 @@ def frame_count(t0, t1, speed, fps):
 def frame_times(t0, t1, speed, fps):
     """Simulated time of every frame: min(t0 + k * speed / fps, t1), k = 0 .. ceil((t1 - t0) fps / speed)."""
     return np.minimum(t0 + np.arange(frame_count(t0, t1, speed, fps)) * (speed / fps), t1)
+
+
+def _finite_samples(result):
+    """(t, x) of the samples whose time and state are finite (a diverged run's end left out)."""
+    t = np.asarray(result.t, dtype=float)
+    x = np.asarray(result.x, dtype=float)
+    ok = np.isfinite(x).all(axis=1) & np.isfinite(t)
+    return t[ok], x[ok]
+
+
+def _speed(t, speed):
+    return max((float(t[-1]) - float(t[0])) / TARGET_S, 1e-9) if speed is None else speed
+
+
+def planned_frames(result, speed=None, fps=15):
+    """The number of frames ``animate`` will draw (for a progress bar's total before it starts);
+    0 when the run has no finite sample."""
+    t, _ = _finite_samples(result)
+    return frame_count(float(t[0]), float(t[-1]), _speed(t, speed), fps) if len(t) else 0
 
 
 def gif_durations_ms(frames, fps):
@@ -222,7 +241,7 @@ def _build(result, t, x, follow):
     ax.set_box_aspect(tuple(box), zoom=1.0 if follow else 1.3 - 0.3 * box[2] / box.max())
     ax.set_xlabel("x (m, north)", fontsize=9, labelpad=6)
     ax.set_ylabel("y (m, east)", fontsize=9, labelpad=6)
-    ax.set_zlabel(HEIGHT_TITLE, fontsize=9, labelpad=4)
+    ax.set_zlabel(height_label(result), fontsize=9, labelpad=4)
     ax.tick_params(labelsize=7)
     ax.view_init(elev=26, azim=-58)
 
@@ -303,15 +322,11 @@ def animate(result, path, speed=None, fps=15, progress=None, follow=False):
     """
     path = Path(path)
     suffix = _check_format(path)
-    t = np.asarray(result.t, dtype=float)
-    x = np.asarray(result.x, dtype=float)
-    ok = np.isfinite(x).all(axis=1) & np.isfinite(t)
-    if ok.sum() < 1:
+    t, x = _finite_samples(result)
+    if len(t) < 1:
         raise InputError(path, "", "the run has no finite sample to animate")
-    t, x = t[ok], x[ok]
     t0, t1 = float(t[0]), float(t[-1])
-    if speed is None:
-        speed = max((t1 - t0) / TARGET_S, 1e-9)
+    speed = _speed(t, speed)
     times = frame_times(t0, t1, speed, fps)
     samples = np.clip(np.searchsorted(t, times), 0, len(t) - 1)
     if progress is not None:

@@ -478,7 +478,7 @@ def animate(
     follow: bool = typer.Option(False, "--follow", help="The camera follows the vehicle (default: the whole scene)."),
 ):
     """Animate a run: the vehicle with its attitude moving along its path, waypoints, trail, time."""
-    from .animate import SUFFIXES, frame_count
+    from .animate import SUFFIXES, frame_count, planned_frames
     from .animate import animate as make_animation
     from .io import check_file
     from .results import load_result
@@ -502,7 +502,7 @@ def animate(
             console=err,
             transient=True,
         ) as bar:
-            task = bar.add_task("frames", total=None)
+            task = bar.add_task("frames", total=planned_frames(result, speed, fps))
 
             def progress(done, total):
                 bar.update(task, completed=done, total=total)

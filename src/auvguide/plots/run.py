@@ -60,11 +60,9 @@ from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the "3d" proje
 
 from .decimation import envelope, finite, stride_indices
 from .style import COLORS, DPI, check_formats, save, scaled, stacked
-from .task import PATH, radius_label, run_task
+from .task import PATH, height_label, radius_label, run_task
 
 MAX_WP_LABELS = 12  # number at most this many waypoints, else every k-th
-HEIGHT_LABEL = "height $-z$ (m, up; NED $z$ is depth)"
-"""The vertical axis of a 3-D view drawn upward (the runs are NED: z is the depth)."""
 
 # Paper figure numbers per case, by file.
 _PAPER_FIGS = {
@@ -213,11 +211,12 @@ def _distance_panel(ax, result, t, fallback=None):
     ax.legend(loc="upper right", fontsize=8, ncol=3)
 
 
-def _vertical(z_ned, paper_frame):
-    """(values, label) for the vertical position axis."""
+def _vertical(z_ned, paper_frame, result=None):
+    """(values, label) for the vertical position axis: upward (-z, labelled in the mission
+    file's frame, ``task.height_label``) or the NED z (depth, down)."""
     z_ned = np.asarray(z_ned, dtype=float)
     if paper_frame:
-        return -z_ned, HEIGHT_LABEL
+        return -z_ned, height_label(result, tex=True)
     return z_ned, "z (m, NED: depth, down)"
 
 
@@ -262,7 +261,7 @@ def trajectory_figure(result, paper_frame=True, paper_refs=False):
     figure number in the title (Case 1 and 2).
     """
     pos, (first, last) = _path(result)
-    z, zlabel = _vertical(pos[:, 2], paper_frame)
+    z, zlabel = _vertical(pos[:, 2], paper_frame, result)
     wp = np.asarray(result.waypoints, dtype=float)
     wz, _ = _vertical(wp[:, 2], paper_frame)
     hit = result.hit

@@ -26,7 +26,7 @@ import numpy as np
 
 from ..core import metrics, rotation_matrix
 from ..plots.decimation import envelope_indices, stride_indices
-from ..plots.task import PATH, radius_label, run_task
+from ..plots.task import PATH, height_label, radius_label, run_task
 from .page import grid, numbers, table, write_page
 
 PATH_POINTS = 2000  # samples of the drawn path
@@ -37,7 +37,6 @@ FOVY = np.pi / 4.0  # the 3-D view's vertical field of view (Plotly's, gl-plot3d
 MIN_ASPECT = 0.2  # flattest side of the 3-D box, relative to its longest
 VIEWPORT_ASPECT = 1.3  # width / height of the 3-D view (at least; the page is wider)
 VIEW_DIRECTION = np.array([-1.5, -2.0, 1.3])  # where the camera looks from (scene box units)
-HEIGHT_TITLE = "height −z (m, up; NED z is depth)"
 
 _COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c")
 _THRUSTER_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22")
@@ -266,7 +265,7 @@ def trajectory_figure(result, verts, tris):
             aspectratio=dict(zip("xyz", aspect)),
             xaxis=dict(title=dict(text="x (m, north)"), range=ranges[0]),
             yaxis=dict(title=dict(text="y (m, east)"), range=ranges[1]),
-            zaxis=dict(title=dict(text=HEIGHT_TITLE), range=ranges[2]),
+            zaxis=dict(title=dict(text=height_label(result)), range=ranges[2]),
             camera=dict(eye=dict(zip("xyz", eye)), center=dict(x=0, y=0, z=0)),
         ),
         uirevision="keep",
