@@ -80,7 +80,7 @@ def test_path_following_report_shows_track_errors_and_the_switching_radius(run_r
     result, path = run_reports["path"]
     data = embedded(path)
     names = [t["name"] for t in data["trajectory"]["data"]]
-    assert "switching circles (r = 5 m)" in names and not any("acceptance" in n for n in names)
+    assert "switching spheres (r = 5 m)" in names and not any("acceptance" in n for n in names)
     first = data["series"]["layout"]["yaxis"]["title"]["text"]
     assert first.startswith("track error")
     cross = next(t for t in data["series"]["data"] if t["name"].startswith("y<sub>e</sub>"))

@@ -181,7 +181,7 @@ def trajectory_figure(result, verts, tris):
     finite = pos[np.isfinite(pos).all(axis=1)]
     start = finite[0] if len(finite) else (wp[0] if len(wp) else np.zeros(3))
     legs = np.vstack([start, wp])
-    what = "switching circles" if run_task(result) == PATH else "acceptance spheres"
+    what = "switching spheres" if run_task(result) == PATH else "acceptance spheres"
     traces = [
         _line3d(legs, "legs (start, waypoints)", line=dict(color="#888", width=2, dash="dash")),
         _line3d(
