@@ -9,9 +9,10 @@ trajectory_3d.png     3-D path, waypoints numbered (1-based)      Fig. 2 / Fig. 
 plan_view.png         north vs east (extra, not in the paper)     --
 position_errors.png   e_x, e_y, e_z; log distance vs 0.1 m        Figs. 3-5 / 19-21
                       (pose task only)
-track_errors.png      along-, cross-, vertical-track errors (m);  --
-                      log distance vs the switching radius
-                      (path following only, in place of the above)
+track_errors.png      along-track position, cross- and            --
+                      vertical-track errors (m); log distance
+                      vs the switching radius (path following
+                      only, in place of the above)
 attitude.png          phi, theta, psi (deg, wrapped to +-180),    Figs. 6-8 / 22-24
                       eta_d dashed
 forces.png            F_x, F_y, F_z (earth frame, N)              Figs. 9-11 / 25-27
@@ -40,7 +41,8 @@ Frames: the time series are plotted as stored (NED, z down; e = eta - eta_d, the
 paper's eq. 10); angles are drawn wrapped to (-180, 180] deg, the line broken where it
 wraps. ``paper_frame`` only concerns the vertical axis of the 3-D trajectory: with
 ``paper_frame=True`` it is the height -z (up, as the paper draws it: a dive goes down the
-plot), otherwise the NED z (depth) on an inverted axis; the axis label says which.
+plot), otherwise the NED z (depth) on an inverted axis; the axis label says which, in the
+mission file's frame (``frame: paper``: its z, up; ``ned``: the height -z of NED).
 
 The README's Case 1 figure (docs/case1_trajectory.png) is regenerated with::
 
@@ -848,7 +850,17 @@ def run_figures(result, paper_frame=True, names=None, paper_refs=False):
 def save_figures(result, folder, paper_frame=True, formats=("png",), dpi=DPI, titles=True, paper_refs=False):
     """Write the run's figures into folder (created if needed); return their Paths.
 
-    formats, dpi, titles: as FigureSet.save; paper_frame, paper_refs: as run_figures."""
+    Parameters
+    ----------
+    result : Result
+        A run with its time series.
+    folder : str or Path
+        Where the files go.
+    paper_frame, paper_refs : bool
+        As in run_figures.
+    formats, dpi, titles
+        As in FigureSet.save.
+    """
     folder = Path(folder)
     formats = check_formats(formats)
     folder.mkdir(parents=True, exist_ok=True)
