@@ -42,6 +42,9 @@ def test_gif_lasts_what_the_command_says_at_15_fps(run, tmp_path):
     assert np.abs(starts - 1000 * np.arange(n) / 15).max() <= 5  # every frame on time
     assert f"{n} frames, {n / 15:.1f} s at 15 fps" in r.stdout
     assert anim.gif_durations_ms(3, 10) == [100, 100, 100]
+    # faster than 50 fps a GIF would hold 10 ms frames, which browsers show for 100 ms: refused
+    fast = CliRunner().invoke(app, ["animate", str(folder), "--fps", "60"])
+    assert fast.exit_code == 2 and "--fps" in fast.stderr and len(fast.stderr.strip().splitlines()) == 1
 
 
 def test_progress_total_from_the_first_call(run, tmp_path):

@@ -12,7 +12,8 @@ is always the last frame: ``frames = ceil((t_end - t_0) * fps / speed) + 1``, la
 ``frames / fps`` s in all. A GIF stores frame durations in hundredths of a second, so at a rate
 that does not divide 100 (15 fps: 66.7 ms) the durations alternate (70, 70, 60 ms, ...) such that
 frame k starts at round(100 k / fps) hundredths: the whole lasts frames / fps s to the
-hundredth, as the command says.
+hundredth, as the command says. A GIF takes at most GIF_MAX_FPS (50) frames per second: browsers show a
+10 ms frame for 100 ms.
 
 Memory: the GIF is written frame by frame with Pillow (each frame reduced to one 256-colour
 palette, taken from the first and last frames, and encoded as soon as it is drawn), so no list of
@@ -39,6 +40,7 @@ TARGET_S = 15.0  # default length of the animation, s
 MAX_FRAMES = 3000
 PATH_POINTS = 2000  # samples of the drawn path and trail
 SUFFIXES = (".gif", ".mp4")
+GIF_MAX_FPS = 50  # a GIF frame of 10 ms is shown for 100 ms by browsers
 BODY_SCALE = 0.12  # drawn body length / largest extent of the scene
 FOLLOW_WINDOW = 0.3  # follow camera: the window's side / largest extent of the scene
 LABEL_OFFSETS_PT = ((6, 6), (6, -12), (-14, 6), (-14, -12), (10, -3), (-20, -3), (-3, 10), (-3, -16))
@@ -97,10 +99,17 @@ def gif_durations_ms(frames, fps):
     return (10 * np.diff(starts)).tolist()
 
 
-def _check_format(path):
+def _check_format(path, fps):
     suffix = path.suffix.lower()
     if suffix not in SUFFIXES:
         raise InputError(path, "", f"unknown animation format '{suffix}' (use .gif or .mp4)")
+    if suffix == ".gif" and fps > GIF_MAX_FPS:
+        raise InputError(
+            "--fps",
+            "",
+            f"a GIF shows at most {GIF_MAX_FPS} frames per second (browsers stretch frames shorter than "
+            f"20 ms to 100 ms), got {fps}: lower --fps or write an .mp4",
+        )
     if suffix == ".mp4":
         try:
             import imageio_ffmpeg  # noqa: F401
@@ -321,7 +330,7 @@ def animate(result, path, speed=None, fps=15, progress=None, follow=False):
         The camera follows the vehicle (default: the whole scene, fixed).
     """
     path = Path(path)
-    suffix = _check_format(path)
+    suffix = _check_format(path, fps)
     t, x = _finite_samples(result)
     if len(t) < 1:
         raise InputError(path, "", "the run has no finite sample to animate")

@@ -12,6 +12,7 @@ from ..core import metrics
 from ..sim import simulate
 from .decimation import stride_indices
 from .style import DPI, save
+from .task import height_label
 
 BOX_METRICS = tuple(
     (m.name, f"{m.label} ({m.unit})")
@@ -137,7 +138,7 @@ def overlay_figures(comparison, results, mission, setting):
     ax3.set_zlim(-hi[2], -lo[2])
     ax3.set_xlabel("x (m, north)")
     ax3.set_ylabel("y (m, east)")
-    ax3.set_zlabel("-depth (m)")
+    ax3.set_zlabel(height_label(any_result, tex=True))
     ax3.legend(fontsize=7, loc="upper left")
     ax3.set_title(f"3-D path, {title}", fontsize=10)
 
