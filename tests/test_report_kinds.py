@@ -149,6 +149,17 @@ def test_campaign_report_panels(browser, tmp_path):  # noqa: F811
     plots = check_panels(browser, path)
     assert len(plots["distributions"]) == len(metrics.RUN)  # one histogram per metric, none stacked
 
+    # a diverged run is counted, not drawn (its 1e140 m "error" would flatten every histogram)
+    from auvguide.campaign.statistics import DIVERGED
+    from auvguide.report.campaign import _figures
+
+    metric = next(m for m in metrics.RUN if m.population == "all")
+    diverged = dict(rows[0], run_id=3, status=sorted(DIVERGED)[0], success=False, **{metric.name: 1e140})
+    distributions, _ = _figures(rows + [diverged], report)
+    drawn = next(t for t in distributions["data"] if t["name"] == metric.label)
+    assert len(drawn["x"]) == 3 and 1e140 not in drawn["x"]
+    assert "1 diverged runs not drawn" in distributions["layout"]["title"]["text"]
+
 
 def _rows(comparison, failing):
     """Comparison rows (as compare.table.comparison_rows makes them) for two missions, three seeds:
