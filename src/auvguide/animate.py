@@ -227,15 +227,28 @@ def _build(result, t, x, follow):
     FigureCanvasAgg(fig)
     ax = fig.add_axes((0.0, 0.0, 0.94, 0.9), projection="3d")
     drawn = stride_indices(len(t), PATH_POINTS)  # the path and trail, decimated for drawing
-    ax.plot(x[drawn, 0], x[drawn, 1], up(x[drawn, 2]), color="0.72", lw=0.9, label="path")
+    ax.plot(x[drawn, 0], x[drawn, 1], up(x[drawn, 2]), color="0.72", lw=0.9, label="path", axlim_clip=follow)
     if len(wp):
         legs = np.vstack([x[:1, :3], wp])
-        ax.plot(legs[:, 0], legs[:, 1], up(legs[:, 2]), color="0.55", lw=0.7, ls="--", label="legs")
+        ax.plot(legs[:, 0], legs[:, 1], up(legs[:, 2]), color="0.55", lw=0.7, ls="--", label="legs", axlim_clip=follow)
     hit = np.asarray(result.hit, dtype=bool)
-    ax.scatter(wp[hit, 0], wp[hit, 1], up(wp[hit, 2]), color="tab:red", s=22, depthshade=False, label="waypoint hit")
+    ax.scatter(
+        wp[hit, 0],
+        wp[hit, 1],
+        up(wp[hit, 2]),
+        color="tab:red",
+        s=22,
+        depthshade=False,
+        label="waypoint hit",
+        axlim_clip=follow,
+    )
     if (~hit).any():
-        ax.scatter(wp[~hit, 0], wp[~hit, 1], up(wp[~hit, 2]), color="k", marker="x", s=34, depthshade=False)
-    ax.scatter([x[0, 0]], [x[0, 1]], up([x[0, 2]]), color="tab:green", marker="^", s=40, depthshade=False)
+        ax.scatter(
+            wp[~hit, 0], wp[~hit, 1], up(wp[~hit, 2]), color="k", marker="x", s=34, depthshade=False, axlim_clip=follow
+        )
+    ax.scatter(
+        [x[0, 0]], [x[0, 1]], up([x[0, 2]]), color="tab:green", marker="^", s=40, depthshade=False, axlim_clip=follow
+    )
     groups = _label_groups(wp, 0.02 * span)
     labels = [
         ax.annotate(
@@ -265,11 +278,12 @@ def _build(result, t, x, follow):
             ax.set_zlim(-hi[2], -lo[2])
 
     limits(x[0, :3])
-    (trail,) = ax.plot([], [], [], color="tab:blue", lw=1.8)
-    body = Poly3DCollection([], facecolor="darkorange", edgecolor="k", linewidths=0.2)
+    (trail,) = ax.plot([], [], [], color="tab:purple", lw=1.8, axlim_clip=follow)  # blue: the body z axis
+    body = Poly3DCollection([], facecolor="darkorange", edgecolor="k", linewidths=0.2, axlim_clip=follow)
     ax.add_collection3d(body)
     triad = [
-        ax.plot([], [], [], color=c, lw=2.2, solid_capstyle="round")[0] for c in ("tab:red", "tab:green", "tab:blue")
+        ax.plot([], [], [], color=c, lw=2.2, solid_capstyle="round", axlim_clip=follow)[0]
+        for c in ("tab:red", "tab:green", "tab:blue")
     ]
     stamp = fig.text(0.02, 0.95, "", fontsize=12, family="monospace")
     fig.text(
@@ -281,7 +295,8 @@ def _build(result, t, x, follow):
     )
     fig.text(0.98, 0.91, f"vehicle drawn {length:.3g} m long", fontsize=8, ha="right", color="0.4")
     # A 3-D axes keeps a square box inside the figure; the scene (zoomed) reaches beyond it, so
-    # nothing is clipped to that box (the figure's edge clips).
+    # nothing is clipped to that box (the figure's edge clips). The follow camera's window clips
+    # at the axis limits instead (axlim_clip).
     for artist in [*ax.collections, *ax.get_lines()]:
         artist.set_clip_on(False)
     fig.canvas.draw()
