@@ -320,7 +320,7 @@ def _build(result, t, x, follow):
         body.set_verts(hull[tris])
         for axis, line in enumerate(triad):
             tip = x[i, :3] + 0.75 * length * R[:, axis]
-            line.set_data_3d([x[i, 0], tip[0]], [x[i, 1], tip[1]], [-x[i, 2], -tip[2]])
+            line.set_data_3d(np.array([x[i, 0], tip[0]]), np.array([x[i, 1], tip[1]]), np.array([-x[i, 2], -tip[2]]))
         stamp.set_text(f"t = {time:7.1f} s")
 
     return fig, ax, labels, update
