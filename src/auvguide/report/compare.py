@@ -55,17 +55,17 @@ def cell_figure(comparison, rows, mission, setting):
     traces, annotations = [], []
     layout = dict(
         height=80 + PANEL_HEIGHT * len(panels),
-        margin=dict(l=90, r=20, t=50, b=60),
+        margin=dict(l=90, r=20, t=50, b=150),
         hovermode="closest",
         showlegend=True,
         legend=dict(orientation="h", x=0, y=1.0, yanchor="bottom"),
         title=dict(text=f"{html.escape(mission)}, model error {html.escape(setting)}", font=dict(size=14)),
-        boxmode="group",
+        boxmode="overlay",  # one box per entry, on its category
     )
     for k, ((title, metric), (_, y_domain)) in enumerate(zip(panels, cells)):
         ax = "" if k == 0 else str(k + 1)
         layout[f"yaxis{ax}"] = dict(domain=y_domain, anchor=f"x{ax}", title=dict(text=title, font=dict(size=11)))
-        xaxis = dict(domain=[0.0, 1.0], anchor=f"y{ax}", showticklabels=k == len(panels) - 1)
+        xaxis = dict(domain=[0.0, 1.0], anchor=f"y{ax}", showticklabels=k == len(panels) - 1, tickangle=-30)
         if k:
             xaxis["matches"] = "x"  # one entries' axis for every panel
         else:
