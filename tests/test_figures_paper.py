@@ -93,6 +93,8 @@ def test_path_following_gets_its_own_figure_set():
     assert np.nanmax(np.abs(cross)) > 1e-3  # data, not a flat zero
     legend = [t.get_text() for t in fig.axes[3].get_legend().get_texts()]
     assert f"switching radius {run.hit_radius_m:g} m" in legend and run.hit_radius_m == 5.0
+    traj = plots.trajectory_figure(run).axes[0].get_legend().get_texts()
+    assert "waypoint (hit; switching radius 5 m)" in [t.get_text() for t in traj]
     # chosen by the task of the mode (its registry trait), not by the columns the run recorded
     as_pose = dataclasses.replace(run, settings={**run.settings, "reference": {**run.settings["reference"]}})
     as_pose.settings["reference"]["mode"] = "paper"

@@ -273,7 +273,14 @@ def trajectory_figure(result, paper_frame=True, paper_refs=False):
     ax.plot(wp[:, 0], wp[:, 1], wz, ls="--", lw=0.8, color="0.55", label="waypoint legs")
     ax.plot(pos[:, 0], pos[:, 1], z, lw=1.4, color="tab:blue", label="AUV path")
     ax.scatter(
-        wp[hit, 0], wp[hit, 1], wz[hit], s=28, marker="o", color="tab:red", depthshade=False, label="waypoint (hit)"
+        wp[hit, 0],
+        wp[hit, 1],
+        wz[hit],
+        s=28,
+        marker="o",
+        color="tab:red",
+        depthshade=False,
+        label=f"waypoint (hit; {radius_label(result)})",
     )
     if (~hit).any():
         ax.scatter(
@@ -313,7 +320,7 @@ def plan_view_figure(result, paper_refs=False):
     ax = fig.add_subplot()
     ax.plot(wp[:, 1], wp[:, 0], ls="--", lw=0.8, color="0.55", label="waypoint legs")
     ax.plot(pos[:, 1], pos[:, 0], lw=1.3, color="tab:blue", label="AUV path")
-    ax.scatter(wp[hit, 1], wp[hit, 0], s=28, color="tab:red", zorder=5, label="waypoint (hit)")
+    ax.scatter(wp[hit, 1], wp[hit, 0], s=28, color="tab:red", zorder=5, label=f"waypoint (hit; {radius_label(result)})")
     if (~hit).any():
         ax.scatter(wp[~hit, 1], wp[~hit, 0], s=50, marker="x", color="k", zorder=5, label="waypoint (missed)")
     for j, text in _waypoint_labels(wp[:, :2], tol=0.04 * _span(wp[:, :2])):
