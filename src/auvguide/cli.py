@@ -387,6 +387,9 @@ def run(
     ),
     out_dir: Optional[str] = typer.Option(None, "--out", help="Run folder (default: results/<mission>)."),
     figures: bool = typer.Option(True, help="Write the figures."),
+    formats: str = typer.Option("png", "--formats", help="Figure formats, comma-separated: png, pdf, svg."),
+    dpi: float = typer.Option(120.0, "--dpi", min=10.0, max=1200.0, help="Resolution of the PNG figures."),
+    titles: bool = typer.Option(True, "--titles/--no-titles", help="Title lines above the figures' panels."),
     from_campaign: Optional[tuple[Path, int]] = typer.Option(
         None,
         "--from-campaign",
@@ -414,6 +417,12 @@ def run(
             m = load_mission(mission)
             default_folder = Path("results") / m.name
         folder = check_folder(out_dir if out_dir is not None else default_folder)  # before the run
+        from .plots.style import check_formats
+
+        try:
+            formats = check_formats(formats)
+        except ValueError as e:
+            raise InputError("--formats", "", str(e)) from None
         if mcap:
             from .interop.mcap_export import require_libraries
 
@@ -452,7 +461,7 @@ def run(
             if figures:
                 from .plots import save_figures
 
-                written = save_figures(result, folder)
+                written = save_figures(result, folder, formats=formats, dpi=dpi, titles=titles)
             if mcap:
                 result.to_mcap(folder)
         except OSError as e:
@@ -520,9 +529,10 @@ def animate(
         None, "--speed", help="Simulated seconds per second of animation (default: the run in about 15 s)."
     ),
     fps: int = typer.Option(15, "--fps", min=1, max=60, help="Frames per second."),
+    follow: bool = typer.Option(False, "--follow", help="The camera follows the vehicle (default: the whole scene)."),
 ):
     """Animate a run: the vehicle with its attitude moving along its path, waypoints, trail, time."""
-    from .animate import SUFFIXES, frame_count
+    from .animate import SUFFIXES, frame_count, planned_frames
     from .animate import animate as make_animation
     from .io import check_file
     from .results import load_result
@@ -546,12 +556,12 @@ def animate(
             console=err,
             transient=True,
         ) as bar:
-            task = bar.add_task("frames", total=None)
+            task = bar.add_task("frames", total=planned_frames(result, speed, fps))
 
             def progress(done, total):
                 bar.update(task, completed=done, total=total)
 
-            info = make_animation(result, target, speed=speed, fps=fps, progress=progress)
+            info = make_animation(result, target, speed=speed, fps=fps, progress=progress, follow=follow)
     except InputError as e:
         fail_input(e)
     except OSError as e:
