@@ -70,6 +70,15 @@ def test_a_series_less_result_says_so_in_one_line(base, tmp_path, method):
         Runs([run]).timeseries()
 
 
+@pytest.mark.parametrize("writer", ["report.write_report", "plots.save_figures"])
+def test_no_report_or_figures_from_a_series_less_result(base, tmp_path, writer):
+    (run,) = ag.run_batch([base])
+    package, name = writer.split(".")
+    with pytest.raises(ag.InputError, match="no time series"):
+        getattr(getattr(ag, package), name)(run, tmp_path / "r")
+    assert not (tmp_path / "r").exists()
+
+
 def test_long_format_table_for_overlaying(sweep):
     df = sweep.timeseries()
     assert list(df.columns[:4]) == ["run", "mission", "t_s", "x_m"]

@@ -1,13 +1,11 @@
 """report.html: self-contained, and drawn in a real (headless Chromium) browser with no network.
 
-The browser tests need chromium, chromedriver and selenium (.ci/run installs them); where
-they are missing they are skipped, except in CI (CI=true), where that is a failure.
+The browser tests need chromium, chromedriver and selenium (.ci/run installs them; the
+``browser`` fixture is in conftest.py).
 """
 
 import json
-import os
 import re
-import shutil
 import time
 
 import numpy as np
@@ -18,9 +16,6 @@ from auvguide.core import metrics, rotation_matrix
 from auvguide.plots.decimation import stride_indices
 from auvguide.report import run as run_report
 from auvguide.report.page import plotly_js
-
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-DRIVER = shutil.which("chromedriver")
 
 
 @pytest.fixture(scope="module")
@@ -72,39 +67,6 @@ def test_long_run_report_is_decimated(tmp_path):
 
 
 # ----------------------------------------------------------------------------- in a browser
-
-
-@pytest.fixture(scope="module")
-def browser():
-    missing = [name for name, found in (("chromium", CHROMIUM), ("chromedriver", DRIVER)) if not found]
-    try:
-        from selenium import webdriver
-        from selenium.webdriver.chrome.service import Service
-    except ImportError:
-        missing.append("selenium")
-    if missing:
-        if os.environ.get("CI"):
-            pytest.fail(f"CI must have {', '.join(missing)} (see .ci/run)")
-        pytest.skip(f"no {', '.join(missing)}")
-    options = webdriver.ChromeOptions()
-    options.binary_location = CHROMIUM
-    for arg in (
-        "--headless=new",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--window-size=1300,1000",
-        "--enable-unsafe-swiftshader",
-        "--use-angle=swiftshader",
-        # no network: every host name fails to resolve, and any proxy use goes nowhere
-        "--host-resolver-rules=MAP * ~NOTFOUND",
-        "--proxy-server=http://127.0.0.1:9",
-        "--proxy-bypass-list=<-loopback>",
-    ):
-        options.add_argument(arg)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
-    driver = webdriver.Chrome(service=Service(DRIVER), options=options)
-    yield driver
-    driver.quit()
 
 
 def load(driver, path, timeout_s=60.0):

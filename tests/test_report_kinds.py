@@ -13,7 +13,7 @@ from auvguide.core import metrics
 from auvguide.report import run as run_report
 from auvguide.report import write_compare_report
 from runs_for_figures import circling, path_run, pose_run, thruster_run
-from test_report import browser, embedded, errors, load  # noqa: F401  (browser: the fixture)
+from test_report import embedded, errors, load
 
 PANELS = r"""
 const out = {};
@@ -70,7 +70,7 @@ def run_reports(tmp_path_factory):
 
 
 @pytest.mark.parametrize("kind", ["pose", "path", "thrusters", "circling"])
-def test_run_report_panels(browser, run_reports, kind):  # noqa: F811
+def test_run_report_panels(browser, run_reports, kind):
     result, path = run_reports[kind]
     plots = check_panels(browser, path)
     assert len(plots["series"]) == (5 if kind == "thrusters" else 4)
@@ -138,7 +138,7 @@ def test_camera_frames_the_start_and_every_waypoint(run_reports):
         assert not run_report.view_fits(0.7 * eye, aspect, fill=1.0), kind
 
 
-def test_campaign_report_panels(browser, tmp_path):  # noqa: F811
+def test_campaign_report_panels(browser, tmp_path):
     from auvguide.campaign import load_campaign, run_row, summarize
     from auvguide.report import write_campaign_report
 
@@ -195,7 +195,7 @@ def _rows(comparison, failing):
     return rows
 
 
-def test_compare_report(browser, tmp_path):  # noqa: F811
+def test_compare_report(browser, tmp_path):
     from auvguide.compare.spec import load_comparison
 
     comparison = load_comparison("baselines", seeds=3)

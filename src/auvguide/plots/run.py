@@ -829,6 +829,7 @@ def run_figures(result, paper_frame=True, names=None, paper_refs=False):
     paper_refs : bool
         Cite the paper's figure numbers in the titles of Case 1 and 2 (default: no).
     """
+    result.require_series("run_figures")
     if names is None:
         names = [n for n in FILES if _applies(n, result)]
     unknown = [n for n in names if n not in FILES]
@@ -868,6 +869,7 @@ def save_figures(result, folder, paper_frame=True, formats=("png",), dpi=DPI, ti
     formats, dpi, titles
         As in FigureSet.save.
     """
+    result.require_series("save_figures")
     folder = Path(folder)
     formats = check_formats(formats)
     folder.mkdir(parents=True, exist_ok=True)

@@ -530,6 +530,7 @@ def write_report(result, folder):
     folder : str or Path
         Where report.html goes.
     """
+    result.require_series("write_report")
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     length = VEHICLE_SCALE * (scene_span(result) or 25.0)
