@@ -153,8 +153,9 @@ def test_campaign_report_in_a_browser(browser, tmp_path):
     assert ids == [0, 1, 2, 3]
     hover = {x: t for xs, ts in points for x, t in zip(xs, ts)}
     assert hover[2].startswith("run 2: ") and "max tracking error" in hover[2]
-    hist = browser.execute_script("return document.getElementById('distributions').data.length")
-    assert hist == len(metrics.RUN)
+    hist = browser.execute_script("return document.getElementById('distributions').data.map(d => d.name)")
+    labels = [m.label for m in metrics.RUN if m.name != "steady_offset_m"]  # no run stalled: no offset
+    assert hist == labels
 
 
 def test_report_of_a_diverged_or_one_sample_run(short, tmp_path):

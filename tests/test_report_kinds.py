@@ -147,7 +147,11 @@ def test_campaign_report_panels(browser, tmp_path):
     report = summarize(rows, {"runs": 3, "name": campaign.name})
     path = write_campaign_report(rows, report, tmp_path)
     plots = check_panels(browser, path)
-    assert len(plots["distributions"]) == len(metrics.RUN)  # one histogram per metric, none stacked
+    # one histogram per metric with a value, none stacked (the steady offset has none: every
+    # run hit every waypoint)
+    with_values = [m for m in metrics.RUN if any(np.isfinite(r[m.name]) for r in rows if r[m.name] is not None)]
+    assert "steady_offset_m" not in {m.name for m in with_values}
+    assert len(plots["distributions"]) == len(with_values) >= len(metrics.RUN) - 2
 
     # a diverged run is counted, not drawn (its 1e140 m "error" would flatten every histogram)
     from auvguide.campaign.statistics import DIVERGED

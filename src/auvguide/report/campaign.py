@@ -1,6 +1,6 @@
 """The interactive report of a campaign: ``report.html`` beside report.json.
 
-Distributions of the four metrics (histograms; diverged runs left out and counted,
+Distributions of the run metrics (histograms, one per metric that has a value; diverged runs left out and counted,
 as in the PNG figures), every run as a point (max tracking error against run id,
 failures marked) with that run's summary on hover, the statistics and the worst runs.
 """
@@ -49,12 +49,15 @@ def _hover(row):
 
 
 def _figures(rows, report):
-
     drawn = [r for r in rows if r["status"] not in DIVERGED]
     left_out = len(rows) - len(drawn)
-    cols = 3 if len(METRICS) > 4 else 2
-    n_rows = -(-len(METRICS) // cols)
-    cells = grid(len(METRICS), cols, gap_x=0.07, gap_y=0.22 / max(n_rows - 1, 1) if n_rows > 1 else 0.0)
+    # a metric no drawn run has a value of (e.g. the steady offset when every run hit every
+    # waypoint) gets no panel; the metrics table still lists it with n = 0
+    shown = [(m, metric_values(drawn, m[0], m[3])) for m in METRICS]
+    shown = [(m, values) for m, values in shown if values.size]
+    cols = 3 if len(shown) > 4 else 2
+    n_rows = max(-(-len(shown) // cols), 1)
+    cells = grid(len(shown), cols, gap_x=0.07, gap_y=0.22 / max(n_rows - 1, 1) if n_rows > 1 else 0.0)
     hist, layout = (
         [],
         dict(
@@ -67,8 +70,7 @@ def _figures(rows, report):
             ),
         ),
     )
-    for k, (col, label, unit, pop) in enumerate(METRICS):
-        values = metric_values(drawn, col, pop)
+    for k, ((_, label, unit, pop), values) in enumerate(shown):
         ax = "" if k == 0 else str(k + 1)
         hist.append(
             dict(
