@@ -568,6 +568,25 @@ def compare(
         raise typer.Exit(code)
 
 
+@app.command()
+def tune(
+    path: str = typer.Argument(..., help="A tuning file (docs/benchmark.md)."),
+    out_dir: Optional[str] = typer.Option(None, "--out", help="Output folder (default: results/<tuning>)."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="ADDRESS", help="An existing Dask scheduler."),
+    workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Local cluster worker processes."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the tuning in --out (the trial in flight first)."),
+):
+    """Choose an entry's gains with Optuna: each trial a comparison on Dask, the study in SQLite."""
+    from .commands.tune import tune_main
+
+    try:
+        code = tune_main(path, out_dir, scheduler, workers, resume, out=out, err=err)
+    except InputError as e:
+        fail_input(e)
+    if code:
+        raise typer.Exit(code)
+
+
 def main():
     """Console-script entry point."""
     try:
