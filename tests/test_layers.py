@@ -26,7 +26,7 @@ LAYERS = [
             "auvguide.navigation",
         ],
     ),
-    ("studies", ["auvguide.campaign", "auvguide.compare"]),
+    ("studies", ["auvguide.campaign", "auvguide.compare", "auvguide.tune", "auvguide.bench"]),
     ("outputs", ["auvguide.plots", "auvguide.report", "auvguide.animate", "auvguide.interop"]),
     ("commands", ["auvguide.commands", "auvguide.cli"]),
     ("api", ["auvguide"]),

@@ -27,6 +27,7 @@ campaigns with their own resumable databases). The runs per trial are seeds (1 f
 without a current) x missions x model errors; the budget is trials x runs per trial.
 """
 
+import copy
 import hashlib
 import json
 import tempfile
@@ -148,10 +149,10 @@ class Tuning:
     def comparison_data(self, values, entry_name="trial"):
         """The comparison file (plain data) of the entry with values {parameter: number} set."""
         base = Path(self.path).parent
-        overrides = dict(self.spec.entry.overrides)
+        overrides = copy.deepcopy(self.spec.entry.overrides)
         for name, value in values.items():
             for p in self.spec.parameters[name].paths:
-                overrides[p] = float(value)
+                _set(overrides, p, float(value))
         missions = {_absolute(k, base): v for k, v in self.spec.missions.items()}
         return {
             "name": self.spec.name,
@@ -182,6 +183,29 @@ class Tuning:
         for name, p in self.spec.parameters.items():
             out[name] = (p.low * p.high) ** 0.5 if p.log else 0.5 * (p.low + p.high)
         return out
+
+
+def _set(overrides, path, value):
+    """overrides with path = value: inside a section the entry gives whole (a mapping), else as a
+    dotted override of its own."""
+    head, index = paths.split(path)
+    keys = head.split(".")
+    for depth in range(len(keys) - 1, 0, -1):
+        section = ".".join(keys[:depth])
+        node = overrides.get(section)
+        if isinstance(node, dict):
+            for key in keys[depth:-1]:
+                node = node.setdefault(key, {})
+            leaf = keys[-1]
+            if index is None:
+                node[leaf] = value
+            elif isinstance(node.get(leaf), list) and index < len(node[leaf]):
+                node[leaf] = list(node[leaf])
+                node[leaf][index] = value
+            else:
+                break
+            return
+    overrides[path] = value
 
 
 def _absolute(key, base):

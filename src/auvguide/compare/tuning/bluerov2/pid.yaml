@@ -1,0 +1,36 @@
+name: tune-pid-bluerov2
+description: 'PID on the bluerov2 vehicle: the benchmark''s common budget (docs/benchmark.md §2).'
+seed: 2026
+seeds: 3
+missions:
+  bluerov2-inspection-current: {}
+model_errors:
+  exact: {}
+  damping+20: {controller.damping_scale: 1.2}
+entry:
+  label: PID
+  overrides:
+    controller.law: pid
+    gains:
+      natural_frequency_rad_s: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+      damping_ratio: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+      pid_integral_ratio: 0.1
+parameters:
+  omega_position:
+    paths: ['gains.natural_frequency_rad_s[0]', 'gains.natural_frequency_rad_s[1]', 'gains.natural_frequency_rad_s[2]']
+    low: 0.5
+    high: 6.0
+    log: true
+  omega_attitude:
+    paths: ['gains.natural_frequency_rad_s[3]', 'gains.natural_frequency_rad_s[4]', 'gains.natural_frequency_rad_s[5]']
+    low: 0.5
+    high: 6.0
+    log: true
+  integral_ratio:
+    paths: [gains.pid_integral_ratio]
+    low: 0.02
+    high: 0.5
+    log: true
+objective: {metric: rms_cross_track_m, statistic: p95, failure_value: 2.0, effort_weight: 0.0}
+constraints: [damping_margin]
+optimiser: {sampler: tpe, seed: 0, trials: 20, startup_trials: 6}

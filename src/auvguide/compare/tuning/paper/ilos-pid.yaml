@@ -1,0 +1,48 @@
+name: tune-ilos-pid-paper
+description: 'ILOS + PID on the paper vehicle: the benchmark''s common budget (docs/benchmark.md §2).'
+seed: 2026
+seeds: 3
+missions:
+  case1-current: {}
+model_errors:
+  exact: {}
+  damping+20: {controller.damping_scale: 1.2}
+entry:
+  label: ILOS + PID
+  overrides:
+    controller.law: pid
+    gains:
+      natural_frequency_rad_s: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+      damping_ratio: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+      pid_integral_ratio: 0.1
+    reference:
+      mode: ilos
+      surge_speed_m_s: 1.5
+      look_ahead_m: [20.0, 20.0]
+      switch_radius_m: 5.0
+    ilos:
+      integral_gain_m_s: [0.2, 0.2]
+parameters:
+  omega_position:
+    paths: ['gains.natural_frequency_rad_s[0]', 'gains.natural_frequency_rad_s[1]', 'gains.natural_frequency_rad_s[2]']
+    low: 0.1
+    high: 2.0
+    log: true
+  omega_attitude:
+    paths: ['gains.natural_frequency_rad_s[3]', 'gains.natural_frequency_rad_s[4]', 'gains.natural_frequency_rad_s[5]']
+    low: 0.3
+    high: 3.0
+    log: true
+  look_ahead:
+    paths: ['reference.look_ahead_m[0]', 'reference.look_ahead_m[1]']
+    low: 5.0
+    high: 50.0
+    log: true
+  kappa:
+    paths: ['ilos.integral_gain_m_s[0]', 'ilos.integral_gain_m_s[1]']
+    low: 0.02
+    high: 1.0
+    log: true
+objective: {metric: rms_cross_track_m, statistic: p95, failure_value: 10.0, effort_weight: 0.0}
+constraints: [damping_margin]
+optimiser: {sampler: tpe, seed: 0, trials: 20, startup_trials: 6}
