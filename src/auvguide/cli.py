@@ -587,6 +587,26 @@ def tune(
         raise typer.Exit(code)
 
 
+@app.command()
+def bench(
+    suite: str = typer.Argument(..., help="A built-in suite or a suite file (docs/benchmark.md)."),
+    out_dir: Optional[str] = typer.Option(None, "--out", help="Output folder (default: results/<suite>)."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="ADDRESS", help="An existing Dask scheduler."),
+    workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Local cluster worker processes."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the suite in --out: compute only the missing runs."),
+    figures: bool = typer.Option(True, help="Write the figures (the seed-0 runs re-run with their time series)."),
+):
+    """The benchmark: a versioned suite of vehicles x missions x conditions x seeds, one score table."""
+    from .commands.bench import bench_main
+
+    try:
+        code = bench_main(suite, out_dir, scheduler, workers, resume, figures, out=out, err=err)
+    except InputError as e:
+        fail_input(e)
+    if code:
+        raise typer.Exit(code)
+
+
 def main():
     """Console-script entry point."""
     try:
