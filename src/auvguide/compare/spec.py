@@ -38,7 +38,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from ..batch import variant
 from ..campaign.spec import Campaign, CampaignFile
@@ -57,10 +57,21 @@ Seed = Annotated[int, Field(strict=True, ge=0)]
 
 
 class Entry(BaseModel):
+    """An entry: its overrides, or (tuned: true) those of ``tuned/<the mission's vehicle>/<name>.yaml``
+    (``auvguide tune``, docs/benchmark.md), on the missions whose vehicle has such a file."""
+
     model_config = ConfigDict(extra="forbid")
     label: str = ""
     tuning: str = ""
-    overrides: dict[str, Any]
+    tuned: bool = False
+    overrides: dict[str, Any] = {}
+
+    @model_validator(mode="after")
+    def _source(self):
+        given = "overrides" in self.model_fields_set
+        if given == self.tuned:
+            raise ValueError("give either overrides or tuned: true")
+        return self
 
 
 class ComparisonFile(BaseModel):
@@ -174,7 +185,13 @@ def load_comparison(name_or_path, seeds=None):
                 path,
                 f"missions.{source}",
             )
-            with_entry = _with(base, entry.overrides, path, f"entries.{entry_name}.overrides")
+            overrides = entry.overrides
+            if entry.tuned:
+                tuned = FOLDER / "tuned" / base.spec.vehicle / f"{entry_name}.yaml"
+                if not tuned.is_file():
+                    continue  # no tuned entry of that name for this vehicle: no cell
+                overrides = read_yaml(tuned)["overrides"]
+            with_entry = _with(base, overrides, path, f"entries.{entry_name}.overrides")
             for setting, overrides in spec.model_errors.items():
                 mission = _with(with_entry, overrides, path, f"model_errors.{setting}")
                 cells.append(

@@ -1,5 +1,5 @@
 name: tune-ct-bluerov2
-description: 'computed torque (paper) on the bluerov2 vehicle: the benchmark''s common budget (docs/benchmark.md
+description: 'computed torque (paper) on the bluerov2-heavy vehicle: the benchmark''s common budget (docs/benchmark.md
   §2).'
 seed: 2026
 seeds: 3

@@ -1,5 +1,5 @@
 name: tune-mpc-bluerov2
-description: 'MPC (OSQP, thrust limits as constraints) on the bluerov2 vehicle: the benchmark''s common budget (docs/benchmark.md
+description: 'MPC (OSQP, thrust limits as constraints) on the bluerov2-heavy vehicle: the benchmark''s common budget (docs/benchmark.md
   §2).'
 seed: 2026
 seeds: 3

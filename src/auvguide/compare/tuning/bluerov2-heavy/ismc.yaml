@@ -1,5 +1,5 @@
 name: tune-ismc-bluerov2
-description: 'ISMC on the bluerov2 vehicle: the benchmark''s common budget (docs/benchmark.md §2).'
+description: 'ISMC on the bluerov2-heavy vehicle: the benchmark''s common budget (docs/benchmark.md §2).'
 seed: 2026
 seeds: 3
 missions:
