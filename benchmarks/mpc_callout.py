@@ -22,6 +22,7 @@ import numpy as np
 from numba import njit
 
 from auvguide.batch import variant
+from auvguide.core.control import mpc_qp
 from auvguide.core.control.mpc import problem_of
 from auvguide.missions import load_mission
 from auvguide.sim import simulate
@@ -84,9 +85,10 @@ def main():
         for s in states
     ]
 
-    def builds():
-        for eta, e, ed, dd, t0 in samples:
-            problem.matrices(eta, e, ed, dd, t0)
+    def builds():  # with BLAS on one thread, as the law runs it
+        with mpc_qp._blas_controller().limit(limits=1, user_api="blas"):
+            for eta, e, ed, dd, t0 in samples:
+                problem.matrices(eta, e, ed, dd, t0)
 
     def solves():
         for eta, e, ed, dd, t0 in samples:
