@@ -10,3 +10,4 @@ overrides:
     velocity_weight: [10.0, 10.0, 10.0, 10.0, 10.0, 10.0]
     force_weight: 0.001
   controller.law: mpc
+  simulation.control_period_s: 0.1

@@ -1,10 +1,10 @@
 name: tune-mpc-bluerov2
-description: 'MPC (OSQP, thrust limits as constraints) on the bluerov2-heavy vehicle: the benchmark''s common budget (docs/benchmark.md
-  §2).'
+description: 'MPC (OSQP, thrust limits as constraints) on the bluerov2-heavy vehicle: the benchmark''s common budget
+  (docs/benchmark.md §2).'
 seed: 2026
 seeds: 3
 missions:
-  bluerov2-inspection-current: {simulation.control_period_s: 0.1}
+  bluerov2-inspection-current: {}
 model_errors:
   exact: {}
   damping+20: {controller.damping_scale: 1.2}
@@ -18,6 +18,7 @@ entry:
       position_weight: [100.0, 100.0, 100.0, 100.0, 100.0, 100.0]
       velocity_weight: [10.0, 10.0, 10.0, 10.0, 10.0, 10.0]
       force_weight: 0.001
+    simulation.control_period_s: 0.1
 parameters:
   position_weight:
     paths: ['mpc.position_weight[0]', 'mpc.position_weight[1]', 'mpc.position_weight[2]']

@@ -4,7 +4,7 @@ description: 'MPC (OSQP, thrust limits as constraints) on the rexrov2 vehicle: t
 seed: 2026
 seeds: 3
 missions:
-  rexrov2-survey: {simulation.control_period_s: 0.1}
+  rexrov2-survey: {}
 model_errors:
   exact: {}
   damping+20: {controller.damping_scale: 1.2}
@@ -18,6 +18,7 @@ entry:
       position_weight: [100.0, 100.0, 100.0, 100.0, 100.0, 100.0]
       velocity_weight: [10.0, 10.0, 10.0, 10.0, 10.0, 10.0]
       force_weight: 0.001
+    simulation.control_period_s: 0.1
 parameters:
   position_weight:
     paths: ['mpc.position_weight[0]', 'mpc.position_weight[1]', 'mpc.position_weight[2]']
