@@ -233,3 +233,15 @@ def test_damping_margin_prunes_a_trial_before_it_runs(tmp_path):
         else:
             assert r.state == "complete"
     assert {r.state for r in rows} == {"pruned", "complete"}
+
+
+@pytest.mark.parametrize("command", ["tune", "bench"])
+def test_a_missing_file_is_one_line_and_exit_2(tmp_path, command):
+    from typer.testing import CliRunner
+
+    from auvguide.cli import app
+
+    result = CliRunner().invoke(app, [command, str(tmp_path / "nope.yaml"), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 2, result.output
+    assert "nope.yaml" in result.output and len(result.output.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()
