@@ -245,3 +245,16 @@ def test_a_missing_file_is_one_line_and_exit_2(tmp_path, command):
     assert result.exit_code == 2, result.output
     assert "nope.yaml" in result.output and len(result.output.strip().splitlines()) == 1
     assert not (tmp_path / "out").exists()
+
+
+def test_damping_margin_checks_the_computed_torque_law_only():
+    """The PID does not cancel the damping: the same low gains fail the margin under the
+    computed-torque law and are not checked under the PID."""
+    from auvguide.batch import variant
+    from auvguide.missions import load_mission
+    from auvguide.tune.constraints import damping_margin
+
+    low = {"gains": {"natural_frequency_rad_s": [0.5] * 6, "damping_ratio": [1.0] * 6}}
+    base = load_mission("bluerov2-inspection-current")
+    assert "surge" in damping_margin(variant(base, {**low, "controller.law": "computed_torque"}))
+    assert damping_margin(variant(base, {**low, "controller.law": "pid"})) is None

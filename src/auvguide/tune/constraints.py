@@ -11,8 +11,9 @@ outweigh it:
 with m_i the diagonal of the controller's M = M_RB + M_A, d_q,i the plant's quadratic damping,
 u_c,max the current's largest speed (its ``max`` bound, else its mean and mean changes) and k_v
 the law's velocity gain: K_d on the pose task, K_p on the velocity axes of the path task
-(``control.tasks``). Laws without K_p and K_d fields (ISMC, the fin autopilot) are not
-checked.
+(``control.tasks``). Only the computed-torque law is checked: the PID does not cancel the
+damping (its K_d is a force gain beside the plant's own damping), and ISMC, the MPC and the fin
+autopilot have no such gain.
 """
 
 import numpy as np
@@ -34,10 +35,9 @@ def current_speed_max(spec):
 def damping_margin(mission):
     """None if the mission's law meets m k_v > 2 d_q u_c on every translational axis, else a
     line naming the first axis that does not."""
-    record = mission.stages.control
-    names = record.dtype.names or ()
-    if "Kd" not in names or "Kp" not in names:
+    if mission.entries.law.name != "computed_torque":
         return None
+    record = mission.stages.control
     u_c = current_speed_max(mission.spec)
     if u_c == 0.0:
         return None
