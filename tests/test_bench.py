@@ -1,15 +1,19 @@
 """``auvguide bench`` (src/auvguide/bench/, docs/benchmark.md): the same table with 1 and 2 workers,
 a user's own law (registered by a plugin) in the suite beside a tuned entry, and a version that
-changes with anything the suite runs."""
+changes with anything the suite runs.
 
+The suites with the plugin run in a subprocess of the command line: a law registered in this
+process would stay registered for the tests that follow (the registries have no removal)."""
+
+import json
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 import yaml
-from typer.testing import CliRunner
 
 from auvguide.bench import load_suite
-from auvguide.cli import app
 from auvguide.errors import InputError
 
 pytestmark = [pytest.mark.dask]
@@ -46,9 +50,16 @@ def small(tmp_path, **changes):
 
 
 def bench(path, out, workers):
-    result = CliRunner().invoke(app, ["bench", str(path), "--out", str(out), "--workers", str(workers), "--no-figures"])
-    assert result.exit_code == 0, result.output
-    return result
+    command = [str(Path(sys.executable).parent / "auvguide"), "bench", str(path), "--out", str(out)]
+    done = subprocess.run([*command, "--workers", str(workers), "--no-figures"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout + done.stderr
+    return done
+
+
+def plugin_free(tmp_path, **changes):
+    """The small suite without the plugin: the tuned computed-torque entry alone."""
+    vehicles = {"paper": {"missions": {"case1-current": SHORT}, "entries": ["ct"]}}
+    return small(tmp_path, **{"plugins": [], "entries": {}, "vehicles": vehicles, **changes})
 
 
 def test_identical_tables_with_one_and_two_workers_and_the_users_law_runs(tmp_path):
@@ -59,11 +70,10 @@ def test_identical_tables_with_one_and_two_workers_and_the_users_law_runs(tmp_pa
         assert (tmp_path / "one" / name).read_text() == (tmp_path / "two" / name).read_text()
     table = (tmp_path / "one" / "scores.md").read_text()
     assert "backstepping (user's law)" in table and "computed torque" in table
-    assert f"`{load_suite(path).version}`" in table
-    import json
-
     data = json.loads((tmp_path / "one" / "scores.json").read_text())
-    assert data["suite_version"] == load_suite(path).version and data["auvguide_version"] and data["machine"]
+    assert data["suite_version"] == json.loads((tmp_path / "two" / "scores.json").read_text())["suite_version"]
+    assert data["suite_version"].startswith("1+") and f"`{data['suite_version']}`" in table
+    assert data["auvguide_version"] and data["machine"]
     rows = data["scores"]
     assert len(rows) == 2 * 2  # entries x conditions
     assert all(r["runs"] == 2 for r in rows)
@@ -72,14 +82,14 @@ def test_identical_tables_with_one_and_two_workers_and_the_users_law_runs(tmp_pa
 
 
 def test_a_changed_suite_changes_the_version(tmp_path):
-    first = load_suite(small(tmp_path)).version
-    assert load_suite(small(tmp_path)).version == first  # the same content, the same version
-    assert load_suite(small(tmp_path, seeds=3)).version != first
-    assert load_suite(small(tmp_path, conditions={"exact": {}})).version != first
-    assert load_suite(small(tmp_path, version=2)).version.startswith("2+")
+    first = load_suite(plugin_free(tmp_path)).version
+    assert load_suite(plugin_free(tmp_path)).version == first  # the same content, the same version
+    assert load_suite(plugin_free(tmp_path, seeds=3)).version != first
+    assert load_suite(plugin_free(tmp_path, conditions={"exact": {}})).version != first
+    assert load_suite(plugin_free(tmp_path, version=2)).version.startswith("2+")
 
 
 def test_an_unknown_entry_is_one_line(tmp_path):
-    path = small(tmp_path, vehicles={"paper": {"missions": {"case1-current": SHORT}, "entries": ["nope"]}})
+    path = plugin_free(tmp_path, vehicles={"paper": {"missions": {"case1-current": SHORT}, "entries": ["nope"]}})
     with pytest.raises(InputError, match="vehicles.paper.entries"):
         load_suite(path)

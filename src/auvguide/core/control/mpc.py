@@ -93,16 +93,19 @@ def _build(spec, context):
             raise InputError(context.path, f"mpc.{name}", "needs 6 values (x, y, z, phi, theta, psi)")
     lower, upper = thrust_bounds(thrusters)
     key = next(_KEYS)
-    mpc_qp.PROBLEMS[key] = mpc_qp.ThrusterMPC(
-        np.asarray(context.controller_model["M_inv"], float),
-        thrusters.configuration_matrix,
-        lower,
-        upper,
-        section.horizon_steps,
-        period,
-        np.asarray(section.position_weight, float),
-        np.asarray(section.velocity_weight, float),
-        section.force_weight,
+    mpc_qp.add_problem(
+        key,
+        mpc_qp.ThrusterMPC(
+            np.asarray(context.controller_model["M_inv"], float),
+            thrusters.configuration_matrix,
+            lower,
+            upper,
+            section.horizon_steps,
+            period,
+            np.asarray(section.position_weight, float),
+            np.asarray(section.velocity_weight, float),
+            section.force_weight,
+        ),
     )
     return make_record(
         MPCSettings,

@@ -182,7 +182,18 @@ def _blas_controller():
 
 
 PROBLEMS: dict[int, ThrusterMPC] = {}
-"""The problems of the missions built in this process, by the key in the law's record."""
+"""The problems of the missions built in this process, by the key in the law's record (the
+latest MAX_PROBLEMS: a campaign's worker builds each run's mission just before running it)."""
+
+MAX_PROBLEMS = 256
+
+
+def add_problem(key, problem):
+    """Register a mission's problem, forgetting the oldest beyond MAX_PROBLEMS (a mission built
+    that long ago and run now raises KeyError in its first solve, never a silent wrong force)."""
+    PROBLEMS[key] = problem
+    while len(PROBLEMS) > MAX_PROBLEMS:
+        PROBLEMS.pop(next(iter(PROBLEMS)))
 
 
 def solve_into(key, eta, e, e_dot, eta_d_ddot, tau):
