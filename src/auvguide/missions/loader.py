@@ -22,7 +22,7 @@ from ..datafile import builtin_names, read_yaml, resolve_builtin
 from ..errors import InputError
 from ..vehicles import load_vehicle
 from . import paths
-from .schema import validate_mission
+from .schema import sections, validate_mission
 from .stages import Chosen, build_stages, chosen_entries, controller_scales, nominal_gains
 
 FOLDER = Path(__file__).parent
@@ -151,11 +151,19 @@ class Mission:
 
     def settings(self):
         """The mission as plain data (for summary.json)."""
-        return self.spec.model_dump(mode="json")
+        return self.to_dict()
 
     def to_dict(self):
-        """The mission file's content as plain data: ``Mission.from_dict(m.to_dict())`` equals m."""
-        return self.spec.model_dump(mode="json")
+        """The mission file's content as plain data: ``Mission.from_dict(m.to_dict())`` equals m.
+
+        The sections of the registered implementations that the mission leaves unset are left
+        out: a law registered in this process (a plugin, a notebook cell) would otherwise put
+        its ``section: null`` into every mission's data, which a process without it refuses."""
+        data = self.spec.model_dump(mode="json")
+        for name in sections():
+            if data.get(name, 0) is None:
+                del data[name]
+        return data
 
     @classmethod
     def from_dict(cls, data, source="mission"):
