@@ -108,6 +108,7 @@ def outside_demand(layout):
 # --------------------------------------------------------------------------- attainable demands
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(LAYOUTS))
 def test_attainable_demand_is_reproduced_by_every_method(name):
     layout = LAYOUTS[name]
@@ -200,6 +201,7 @@ def mixed_demands(layout, count):
     return taus
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(LAYOUTS))
 def test_constrained_residual_equals_bounded_least_squares(name):
     """The residual ||W_tau (B f - tau)|| equals lsq_linear's least one to 1e-9 |tau| on 2,000
@@ -264,6 +266,7 @@ def _norm_certificate(A, g, lo, hi):
     return lp.x[-1]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(LAYOUTS))
 def test_constrained_is_the_least_norm_among_the_minimisers(name):
     """Among the forces with the least residual, the method's has the least sum of w_i f_i^2:

@@ -117,6 +117,7 @@ def test_estimates_stay_inside_the_projection_bound():
     assert np.max(np.abs(outs[:, alos.BETA_HAT_OUT])) > bound  # the bound was reached
 
 
+@pytest.mark.slow
 def test_command_rates_are_the_time_derivatives():
     start, end = LEG
     dt = 0.01

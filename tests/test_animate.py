@@ -42,6 +42,7 @@ def gif_frames(path):
     return frames, durations
 
 
+@pytest.mark.slow
 def test_gif_has_the_frames_and_duration_asked_for(run_dir):
     result, folder = run_dir
     speed, fps = 10.0, 10
@@ -57,6 +58,7 @@ def test_gif_has_the_frames_and_duration_asked_for(run_dir):
     assert all(np.abs(a - b).mean() > 0.01 for a, b in zip(frames[:-1], frames[1:]))
 
 
+@pytest.mark.slow
 def test_mp4(run_dir, tmp_path):
     imageio_ffmpeg = pytest.importorskip("imageio_ffmpeg")
     result, folder = run_dir
@@ -88,6 +90,7 @@ def test_not_a_run_folder(tmp_path):
     assert r.exit_code == 2 and "not a run folder" in r.stderr
 
 
+@pytest.mark.slow
 def test_a_diverged_run_animates_up_to_its_last_finite_state(run_dir, tmp_path):
     import dataclasses
 

@@ -211,6 +211,7 @@ def test_batch_table_has_one_row_per_run():
         assert df.loc[k, "success"] == r.ok
 
 
+@pytest.mark.slow
 def test_campaign_table_has_one_row_per_run(tmp_path):
     from auvguide.campaign import load_campaign, run_row, runs_dataframe
     from auvguide.campaign.store import Store

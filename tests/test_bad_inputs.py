@@ -595,6 +595,7 @@ def related(field, path):
     return field == path or path.startswith(field + ".") or field.startswith(path + ".")
 
 
+@pytest.mark.slow
 @settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(leaf=st.sampled_from(NUMBER_LEAVES), value=WRONG_TYPES)
 def test_a_wrong_type_in_a_number_is_refused_with_its_field(tmp_path, leaf, value):
@@ -647,6 +648,7 @@ def apply_mutation(kind, how, pick, value):
     return data, path
 
 
+@pytest.mark.slow
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(mutation=mutations())
 def test_a_mutated_file_loads_or_is_refused_in_one_line(tmp_path, mutation):

@@ -816,6 +816,7 @@ def test_bad_input(case, tmp_path, monkeypatch, artifacts):
 # ----------------------------------------------------------------------------- the Python side of the same classes
 
 
+@pytest.mark.slow
 def test_from_dict_refuses_a_100000_deep_list():
     from auvguide.missions import Mission
 
@@ -974,6 +975,7 @@ def one_line(err):
     assert not re.search(r"\b(MissionFile|VehicleFile|HullFinsFile|ComparisonFile|Parameter)\b", text), text
 
 
+@pytest.mark.slow
 @settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(
     kind=st.sampled_from(sorted(FILES)),
@@ -991,6 +993,7 @@ def test_a_mutated_vehicle_or_comparison_loads_or_is_refused_in_one_line(tmp_pat
 JSON_ODD = st.sampled_from([0, -1, 1e300, 1.5, "", "x", True, None, [], {}, [1, 2], {"a": 1}])
 
 
+@pytest.mark.slow
 @settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(
     target=st.sampled_from(["summary-leaf", "summary-delete", "csv-line", "csv-cut", "csv-cell"]),

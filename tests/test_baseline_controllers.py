@@ -279,6 +279,7 @@ def test_pid_poles_are_the_tuning_rule_for_a_diagonal_mass(paper_model, task):
 F_ETA = np.array([30.0, -20.0, 15.0, 5.0, -4.0, 6.0])  # N and N m, constant in the eta frame
 
 
+@pytest.mark.slow
 def test_pid_integral_removes_a_constant_disturbance(paper_model):
     kp, kd, ki = pid_gains(paper_model, 1.0, ZETA, integral_ratio=0.25)
     loop = Loop(
@@ -291,6 +292,7 @@ def test_pid_integral_removes_a_constant_disturbance(paper_model):
     assert np.allclose(ki * xz[-1, 12:], F_ETA, rtol=1e-3)  # the integrator holds F
 
 
+@pytest.mark.slow
 def test_pid_without_integral_keeps_the_static_offset(paper_model):
     """At rest J^T (F - K_p e) = 0 (g compensated at every attitude), so e = K_p^-1 F exactly."""
     kp, kd, _ = pid_gains(paper_model, 1.0, ZETA, integral_ratio=0.1)
@@ -339,6 +341,7 @@ def sliding_checks(loop, t, xz, s, K, lam, phi, eta_reach, dt):
         assert np.all(np.abs(e) <= 2 * phi[i] / lam[i] + np.abs(e_h) + 1e-9)
 
 
+@pytest.mark.slow
 def test_ismc_reaches_the_layer_in_the_predicted_time(paper_model):
     ctrl = model_variant(paper_model, D_lin=1.5 * paper_model.D_lin, D_quad=1.5 * paper_model.D_quad)
     v_max = np.array([1.5, 1.5, 1.5, 1.0, 1.0, 1.0])
@@ -361,6 +364,7 @@ def test_ismc_reaches_the_layer_in_the_predicted_time(paper_model):
     assert np.max(np.abs(xz[-1, :6] - eta_d)) < 2 * phi.max() / lam.min()
 
 
+@pytest.mark.slow
 def test_ismc_flies_the_step_reference_with_the_damping_20_percent_high(paper_model):
     """Case 1's first waypoint as a step (paper mode: eta_d jumps to the waypoint, LOS attitude),
     the controller's damping 1.2 times the plant's."""
@@ -385,6 +389,7 @@ def test_ismc_flies_the_step_reference_with_the_damping_20_percent_high(paper_mo
 # ----------------------------------------------------------------------------- ALOS and the PATH task
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("law", ["pid", "ismc"])
 def test_alos_with_the_path_task_brings_the_vehicle_onto_the_leg(paper_model, law):
     """The stages together: ALOS every step (held over it), its PATH reference, the law at every

@@ -60,6 +60,7 @@ def test_variant_applies_and_validates_overrides():
         variant("case1-current", {"current.sead": 7})
 
 
+@pytest.mark.slow
 def test_batch_equals_single_runs_exactly():
     ms = missions()
     parallel = run_batch(ms, workers=2)
@@ -90,6 +91,7 @@ def test_batch_progress_is_called_once_per_run():
 SERIES = ("x", "eta_d", "e", "tau", "tau_eta", "v_c", "active")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "overrides,k",
     [

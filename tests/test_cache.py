@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from auvguide.core import jit
 
 
@@ -23,6 +25,7 @@ def test_cache_folder_changes_with_any_core_source(tmp_path, monkeypatch):
     assert jit._cache_dir() != before
 
 
+@pytest.mark.slow
 def test_cache_lands_under_numba_cache_dir(tmp_path):
     env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path))
     code = (

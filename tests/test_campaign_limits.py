@@ -55,6 +55,7 @@ def one_sided_moments(a, b):
     return mean, math.sqrt(second - mean * mean)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sigmas", [10.0, 40.0])
 def test_truncated_normal_stays_distributed_far_out(sigmas):
     """Bounds 10 and 40 std above the mean: the draws fill [min, max] with the truncated law's own

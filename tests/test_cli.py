@@ -87,6 +87,7 @@ def test_vehicle_shows_units_and_assumptions():
     assert "N*s/m" in rows["linear_damping"]
 
 
+@pytest.mark.slow
 def test_missions_lists_the_paper_cases():
     r = invoke("missions")
     assert r.exit_code == 0
@@ -101,6 +102,7 @@ def test_missions_lists_the_paper_cases():
         assert rows[name].split()[1:3] == [str(n_wp), mode]
 
 
+@pytest.mark.slow
 def test_console_script_lists_missions():
     r = run_script("missions")
     assert r.returncode == 0, r.stderr
@@ -127,6 +129,7 @@ def test_run_case1(tmp_path):
         assert float(rows[w["index"]][4]) == pytest.approx(w["hit_time_s"], abs=0.006)
 
 
+@pytest.mark.slow
 def test_console_script_run(tmp_path):
     out = tmp_path / "run"
     r = run_script("run", "case1", "--out", out, "--no-figures")
@@ -152,6 +155,7 @@ def case1_data():
     return yaml.safe_load(CASE1.read_text())
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("via_script", [False, True])
 def test_run_out_of_time_exits_1_and_names_missed(tmp_path, via_script):
     data = case1_data()
@@ -243,6 +247,7 @@ def test_bad_mission_file(tmp_path, case_id, mutate, field, problem):
     assert_one_line_input_error(r.exit_code, r.stderr, r.stdout, path, field, problem, out)
 
 
+@pytest.mark.slow
 def test_bad_mission_file_via_console_script(tmp_path):
     data = case1_data()
     data["simulation"]["dt_s"] = -0.01
@@ -363,6 +368,7 @@ def test_bad_controller_vehicle_file(tmp_path):
     assert_one_line_input_error(r.exit_code, r.stderr, r.stdout, vehicle, "parameters.mass", "positive", out)
 
 
+@pytest.mark.slow
 def test_bad_vehicle_file_via_console_script(tmp_path):
     data = yaml.safe_load(PAPER_VEHICLE.read_text())
     data["parameters"]["inertia"]["value"][2][0] = 3.0

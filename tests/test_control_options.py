@@ -141,6 +141,7 @@ def commanded(m, r, rows):
     return out
 
 
+@pytest.mark.slow
 def test_saturation_limits_applied_force():
     """Case 1, paper mode: the step reference asks for kN. With saturation on, every applied
     force and moment is within the vehicle's limits, the saturated fraction of each axis equals
@@ -165,6 +166,7 @@ def test_saturation_limits_applied_force():
     assert r.hit_time[-1] > free.hit_time[-1]
 
 
+@pytest.mark.slow
 def test_smooth_case1_still_hits_every_waypoint_when_saturated():
     """case1-smooth stays within the paper vehicle's limits, so saturation changes nothing."""
     free = run_one(load_mission("case1-smooth"))
@@ -188,6 +190,7 @@ FF_CURRENT = {
 }
 
 
+@pytest.mark.slow
 def test_feedforward_restores_case1_hit_times():
     """With the measured current fed into nu_r of a perfect model, the closed loop is again
     e_ddot + K_d e_dot + K_p e = 0: the same path as without current. Continuous control (the law
@@ -218,6 +221,7 @@ def test_feedforward_restores_case1_hit_times():
 # ----------------------------------------------------------------------------- current missions
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["case1-current", "case2-current"])
 def test_current_missions_hit_every_waypoint_in_order(name):
     m = load_mission(name)
@@ -229,6 +233,7 @@ def test_current_missions_hit_every_waypoint_in_order(name):
     assert np.all(np.diff(r.hit_time) > 0), r.hit_time
 
 
+@pytest.mark.slow
 def test_case1_current_hits_are_real_and_the_current_matters():
     """At each recorded hit time the vehicle is within 0.1 m of that waypoint, and it is that
     waypoint that was active; pure PD (no integral) under the same current misses waypoint 2."""

@@ -104,6 +104,7 @@ def test_bounds_hold_and_are_reached():
     assert np.array_equal(x.min(0), lower) and np.array_equal(x.max(0), upper)
 
 
+@pytest.mark.slow
 def test_stationary_mean_variance_and_one_step_correlation():
     """x_dot + mu (x - x_bar) = w, E[w w'] = q delta: stationary mean x_bar, variance q / (2 mu),
     and the exact discretisation is AR(1) with coefficient exp(-mu h).
@@ -168,6 +169,7 @@ def hold_mission(overrides=None, **sim):
     return variant("case1", base)
 
 
+@pytest.mark.slow
 def test_mission_level_gauss_markov_statistics_and_seeds():
     """The whole path (mission file -> SI -> kernel, advanced once per plant step): with
     alpha_c = 0 the recorded v_c gives V_c = |v_c| and beta_c = atan2(v_E, v_N), whose
@@ -303,6 +305,7 @@ def test_direction_convention():
             assert np.arcsin(out[2] / V) == pytest.approx(alpha, abs=1e-9)
 
 
+@pytest.mark.slow
 def test_constant_current_in_body_frame():
     """nu_c = [R^T v_c; 0] and nu_c_dot = [-omega x nu_c; 0]; the latter checked against a
     central difference of R(t)^T v_c along R(t) = R expm(S(omega) t) (R_dot = R S(omega))."""
@@ -339,6 +342,7 @@ def assert_identical(a, b):
         assert getattr(a, name) == getattr(b, name), name
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mission", ["case1", "case1-smooth"])
 def test_zero_current_changes_nothing(mission):
     """Model 'constant' at speed 0, and 'gauss_markov' with q = 0 about speed 0 (random numbers

@@ -129,6 +129,7 @@ def profile(length, v_max, a_max, t):
 LEGS = [(280.0, 1.5, 0.1), (42.4, 1.5, 0.1), (30.0, 2.0, 0.5), (15.0, 1.5, 0.1), (0.5, 1.5, 0.1)]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("length, v_max, a_max", LEGS)
 def test_trapezoid_consistent_bounded_ends_at_rest(length, v_max, a_max):
     short = length < v_max**2 / a_max

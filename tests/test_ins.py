@@ -153,6 +153,7 @@ def test_without_noise_the_filter_reproduces_the_truth_to_round_off():
     assert np.max(np.abs(nav.error[:, 9:])) < 1e-14  # no bias is invented
 
 
+@pytest.mark.slow
 def test_mechanisation_converges_at_second_order():
     """Without noise on a rolling, pitching, turning run the only error left is the
     mechanisation's (the mean of two IMU outputs held over each step): halving dt divides the
@@ -168,6 +169,7 @@ def test_mechanisation_converges_at_second_order():
     assert errors[0] / errors[1] == pytest.approx(4.0, rel=0.15)
 
 
+@pytest.mark.slow
 def test_finite_difference_body_acceleration_is_second_order():
     """body_acceleration on the analytic run: central differences, error O(dt^2)."""
     errors = []
@@ -177,6 +179,7 @@ def test_finite_difference_body_acceleration_is_second_order():
     assert errors[0] / errors[1] == pytest.approx(4.0, rel=0.1)
 
 
+@pytest.mark.slow
 def test_nees_within_the_chi_square_bounds_over_a_monte_carlo():
     """50 seeded runs of 30 s on the manoeuvre with the MEMS suite (DVL, depth, heading, USBL
     with latency), each from an initial error drawn from P0: the average NEES over the runs,
@@ -205,6 +208,7 @@ def test_nees_within_the_chi_square_bounds_over_a_monte_carlo():
         assert lo <= anees[:, block].mean() <= hi
 
 
+@pytest.mark.slow
 def test_nis_of_every_aid_is_consistent():
     """NIS / dof averages 1 for each aid, and about 95 % of the NIS values lie in their
     chi-square 95 % interval (one 120 s run)."""
@@ -219,6 +223,7 @@ def test_nis_of_every_aid_is_consistent():
         assert m[f"nis_{aid}_inside_95"] == pytest.approx(0.95, abs=4 * np.sqrt(0.05 * 0.95 / updates))
 
 
+@pytest.mark.slow
 def test_a_latent_fix_is_applied_at_its_time_of_validity():
     """USBL fixes of 5 cm noise delivered 2 s late while the vehicle moves at about 1.2 m/s:
     used at their time of validity (from the estimate history) their NIS stays consistent and
@@ -238,6 +243,7 @@ def test_a_latent_fix_is_applied_at_its_time_of_validity():
     assert np.all(t[fixes[0]] >= 2.0)
 
 
+@pytest.mark.slow
 def test_usbl_outliers_are_gated():
     """With 20 % of the fixes hit by 10 m outliers the NIS gate rejects them and the position
     error stays at the ungated, outlier-free level."""

@@ -214,6 +214,7 @@ def test_constant_current_is_galilean(paper, paper_model, variant, kernel, stage
 # ---------------------------------------------------------------- independent integrator
 
 
+@pytest.mark.slow
 def test_matches_scipy_dop853(paper, paper_model):
     """60 s under smooth_tau: RK4 at dt = 0.005 s vs solve_ivp DOP853 (rtol 1e-10, atol 1e-12)
     agree to 1e-6 m in position at every recorded sample."""

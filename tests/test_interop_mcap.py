@@ -140,6 +140,7 @@ def foxglove_file(run):
     return read(result.to_mcap(folder / "run.mcap"), ProtobufDecoder)
 
 
+@pytest.mark.slow
 def test_foxglove_schemas_and_counts(run, foxglove_file):
     _, result, ts = run
     schemas, counts, _ = foxglove_file
@@ -161,6 +162,7 @@ def test_foxglove_schemas_and_counts(run, foxglove_file):
     assert counts["/log"] == hits + len(result.metrics)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name,frames", [("run.mcap", "world NED"), ("run-ros2.mcap", "map ENU")])
 def test_metadata_names_the_run_and_its_frames(run, foxglove_file, ros2_file, name, frames):
     with open(run[0] / name, "rb") as f:
@@ -292,6 +294,7 @@ def test_ros2_poses_are_the_csv_poses_in_enu_flu(run, ros2_file):
 # ----------------------------------------------------------------------------- entry points
 
 
+@pytest.mark.slow
 def test_export_command_and_bad_profile(run, tmp_path):
     folder = run[0]
     out = tmp_path / "x.mcap"
@@ -316,6 +319,7 @@ def test_ned_poses_quaternions_have_nonnegative_w():
     np.testing.assert_allclose(np.linalg.norm(poses.quaternions, axis=1), 1.0)
 
 
+@pytest.mark.slow
 def test_run_writes_run_mcap(tmp_path):
     r = CliRunner().invoke(app, ["run", "bluerov2-inspection", "--out", str(tmp_path), "--no-figures", "--mcap"])
     assert r.exit_code == 0, r.output

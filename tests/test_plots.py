@@ -38,6 +38,7 @@ def assert_png(path):
     return img
 
 
+@pytest.mark.slow
 def test_save_figures_writes_the_figure_set(case1, tmp_path):
     assert case1.current_model == "none"
     out = tmp_path / "run"  # created by save_figures
@@ -51,6 +52,7 @@ def test_save_figures_writes_the_figure_set(case1, tmp_path):
     assert leftovers(out) == []
 
 
+@pytest.mark.slow
 def test_current_png_only_when_there_is_a_current(case1, tmp_path):
     n = len(case1.t)
     v_c = np.column_stack([0.3 + 0.05 * np.sin(case1.t / 30.0), np.full(n, 0.2), np.zeros(n)])
@@ -66,6 +68,7 @@ def test_current_png_only_when_there_is_a_current(case1, tmp_path):
     assert not (again / "current.png").exists()
 
 
+@pytest.mark.slow
 def test_trajectory_figure_both_frames(case1, tmp_path):
     for paper_frame in (True, False):
         path = tmp_path / f"traj_{paper_frame}.png"
@@ -95,6 +98,7 @@ def test_paper_frame_puts_the_dive_downward(case1):
     assert lo > hi and lo > 29
 
 
+@pytest.mark.slow
 def test_run_figures_are_the_saved_set_and_show_in_a_notebook(case1):
     figs = plots.run_figures(case1)
     assert [f"{name}.png" for name in figs] == BASE
@@ -107,6 +111,7 @@ def test_run_figures_are_the_saved_set_and_show_in_a_notebook(case1):
         plots.run_figures(case1, names=["nope"])
 
 
+@pytest.mark.slow
 def test_no_pyplot_figures_are_left_open(case1, tmp_path):
     import matplotlib.pyplot as plt
 
@@ -142,6 +147,7 @@ def test_envelope_keeps_spikes_and_ends():
     assert plots.envelope_indices(np.array([])).tolist() == []
 
 
+@pytest.mark.slow
 def test_long_runs_are_decimated(case1):
     # Eight copies of Case 1 back to back: about 260 000 samples.
     k = 8
@@ -162,6 +168,7 @@ def test_long_runs_are_decimated(case1):
                 assert len(line.get_xdata()) <= max(plots.MAX_POINTS, plots.MAX_PATH_POINTS) + 4, name
 
 
+@pytest.mark.slow
 def test_degenerate_runs_still_plot(case1, tmp_path):
     # A run stopped early with waypoints missed, and one with a single sample.
     hit_time = case1.hit_time.copy()

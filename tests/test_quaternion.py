@@ -75,6 +75,7 @@ def _compare(X12, X13, tol):
     np.testing.assert_allclose(_rotations_13(X13), _rotations_12(X12), rtol=0, atol=tol)
 
 
+@pytest.mark.slow
 def test_paper_vehicle_euler_and_quaternion_agree_over_100_s(paper_model):
     """A 100 s manoeuvre in a current (theta within +-60 deg): the two plants agree to 1e-9."""
     x0 = np.r_[0, 0, 5, 0.1, -0.1, 0.3, 1.0, 0, 0, 0, 0, 0]
@@ -90,6 +91,7 @@ def test_paper_vehicle_euler_and_quaternion_agree_over_100_s(paper_model):
     np.testing.assert_allclose(np.linalg.norm(X13[:, 3:7], axis=1), 1.0, atol=1e-14)
 
 
+@pytest.mark.slow
 def test_remus100_euler_and_quaternion_agree_over_100_s():
     """REMUS 100, rudder and stern planes deflected, in a current: the two plants agree to 1e-9."""
     p = load_vehicle("remus100").plant_record()

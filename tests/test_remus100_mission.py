@@ -66,6 +66,7 @@ def test_crab_angles_closed_form():
     assert np.isnan(crab_angles([1.0, 0.0, 0.0], [0.0, 3.0, 0.0], 2.0)).all()  # cannot hold the path
 
 
+@pytest.mark.slow
 def test_path_following_figures(run):
     names = list(run_figures(run, names=None))
     assert {"track_errors", "crab_angles", "fins", "trajectory_3d", "current"} <= set(names)
@@ -85,6 +86,7 @@ def test_passes_every_switching_circle_in_order(run):
     assert np.all(np.diff(n_rpm) >= 0.0) and np.all(n_rpm <= 1300.0) and np.all(n_rpm[run.t >= 150.0] == 1300.0)
 
 
+@pytest.mark.slow
 def test_errors_settle_and_estimates_approach_the_true_crab_angles(lagged):
     run = lagged
     assert run.ok and np.all(np.diff(run.hit_time) > 0) and np.all(run.closest[1:] < SWITCH_RADIUS_M)

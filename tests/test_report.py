@@ -56,6 +56,7 @@ def test_report_is_self_contained(short):
     np.testing.assert_allclose(data["motion"]["t"][-1], result.t[-1], atol=1e-3)
 
 
+@pytest.mark.slow
 def test_long_run_report_is_decimated(tmp_path):
     result = ag.simulate("case2")  # 28 000 samples
     path = ag.write_report(result, tmp_path)

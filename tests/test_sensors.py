@@ -92,6 +92,7 @@ def static_imu_series(imu, dt, seconds, seed):
     return out["imu"]["gyro"], out["imu"]["accel"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("preset", builtin_sensors("imu"))
 @pytest.mark.parametrize("loop_rate_ratio", [1, 5])
 def test_imu_allan_deviation_matches_the_noise_density(preset, loop_rate_ratio):
@@ -216,6 +217,7 @@ def test_heading_noise_and_per_run_bias():
     assert np.std(biases) == pytest.approx(np.radians(2.0), rel=0.06)
 
 
+@pytest.mark.slow
 def test_usbl_noise_grows_with_slant_range_and_fixes_arrive_late():
     """std per axis = k rho + sigma_0; each fix is delivered `latency` after its time of validity,
     once per period; outliers at their probability."""

@@ -33,6 +33,7 @@ def vehicle():
     return load_vehicle("bluerov2-heavy")
 
 
+@pytest.mark.slow
 def test_top_speed_and_its_instability(vehicle):
     top = thrusters.top_speed(vehicle)
     says(f"**F_max = {top['F_max_N']:.2f} N**")
@@ -59,6 +60,7 @@ def test_lag_errors(vehicle):
     says(f"would leave **{lag['stage_times']['at_0.07s_m_s']:.1e} m/s**")
 
 
+@pytest.mark.slow
 def test_allocation_residual_gaps():
     """Gaps at rounding level: the page's figures within a factor of 3 of a re-run, and the
     page's worst of each vehicle the largest of its kinds."""

@@ -5,6 +5,7 @@ import re
 from pathlib import Path
 
 import matplotlib
+import pytest
 
 matplotlib.use("Agg")
 
@@ -12,6 +13,7 @@ TUTORIAL = Path(__file__).resolve().parent.parent / "docs" / "tutorial.md"
 BLOCK = re.compile(r"^```python\n(.*?)^```", re.S | re.M)
 
 
+@pytest.mark.slow
 def test_tutorial_runs(tmp_path, monkeypatch):
     import matplotlib.pyplot as plt
 
