@@ -87,7 +87,7 @@ def test_closed_loop_respects_the_thruster_limits():
     assert stats["solves"] == pytest.approx(samples, abs=1)
     assert set(stats["statuses"]) == {"solved"}
     assert stats["max_violation_N"] < 1e-4
-    assert result.metrics["max_allocation_error"] < 1e-9  # every commanded force was deliverable
+    assert result.metrics["max_allocation_error_N_Nm"] < 1e-9  # every commanded force was deliverable
     n = problem_of(mission).n
     for i in range(1, n + 1):
         lower, upper = result.actuator_limits[f"thruster_{i}"]

@@ -70,7 +70,7 @@ def write_problem(folder, trials=24, sampler="tpe"):
         "seeds": 1,
         "missions": {"step.yaml": {}},
         "entry": {"label": "computed torque", "overrides": {"controller.law": "computed_torque"}},
-        "parameters": {"omega": {"paths": ["gains.natural_frequency_rad_s[0]"], "low": 0.2, "high": 5.0, "log": True}},
+        "parameters": {"omega": {"paths": ["gains.natural_frequency_rad_s[1]"], "low": 0.2, "high": 5.0, "log": True}},
         "objective": {
             "metric": "completion_time_s",
             "statistic": "mean",
@@ -215,7 +215,7 @@ def test_damping_margin_prunes_a_trial_before_it_runs(tmp_path):
                 "gains": {"natural_frequency_rad_s": [3.5] * 6, "damping_ratio": [1.0] * 6},
             }
         },
-        "parameters": {"omega_surge": {"paths": ["gains.natural_frequency_rad_s[0]"], "low": 0.5, "high": 4.0}},
+        "parameters": {"omega_surge": {"paths": ["gains.natural_frequency_rad_s[1]"], "low": 0.5, "high": 4.0}},
         "objective": {"metric": "max_cross_track_m"},
         "constraints": ["damping_margin"],
         "optimiser": {"trials": 6, "startup_trials": 6, "seed": 0},

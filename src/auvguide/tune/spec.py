@@ -13,7 +13,7 @@ search space, the objective, the optimiser and the budget::
       overrides: {controller.law: pid, gains: {...}}
     parameters:                # name -> the mission fields it sets (every one to the same value)
       omega_position:
-        paths: [gains.natural_frequency_rad_s[0], gains.natural_frequency_rad_s[1]]
+        paths: [gains.natural_frequency_rad_s[1], gains.natural_frequency_rad_s[2]]
         low: 0.2
         high: 5.0
         log: true
@@ -188,7 +188,11 @@ class Tuning:
 def _set(overrides, path, value):
     """overrides with path = value: inside a section the entry gives whole (a mapping), else as a
     dotted override of its own."""
-    head, index = paths.split(path)
+    head, indices = paths.split(path)  # 0-based positions of the components numbered from 1
+    index = indices[0] if len(indices) == 1 else None
+    if len(indices) > 1:  # a component of a nested vector: a dotted override of its own
+        overrides[path] = value
+        return
     keys = head.split(".")
     for depth in range(len(keys) - 1, 0, -1):
         section = ".".join(keys[:depth])

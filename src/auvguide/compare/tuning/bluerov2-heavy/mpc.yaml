@@ -21,12 +21,12 @@ entry:
     simulation.control_period_s: 0.1
 parameters:
   position_weight:
-    paths: ['mpc.position_weight[0]', 'mpc.position_weight[1]', 'mpc.position_weight[2]']
+    paths: ['mpc.position_weight[1]', 'mpc.position_weight[2]', 'mpc.position_weight[3]']
     low: 10.0
     high: 10000.0
     log: true
   attitude_weight:
-    paths: ['mpc.position_weight[3]', 'mpc.position_weight[4]', 'mpc.position_weight[5]']
+    paths: ['mpc.position_weight[4]', 'mpc.position_weight[5]', 'mpc.position_weight[6]']
     low: 10.0
     high: 10000.0
     log: true

@@ -24,22 +24,22 @@ entry:
       max_crab_deg: 20.0
 parameters:
   omega_position:
-    paths: ['gains.natural_frequency_rad_s[0]', 'gains.natural_frequency_rad_s[1]', 'gains.natural_frequency_rad_s[2]']
+    paths: ['gains.natural_frequency_rad_s[1]', 'gains.natural_frequency_rad_s[2]', 'gains.natural_frequency_rad_s[3]']
     low: 0.1
     high: 2.0
     log: true
   omega_attitude:
-    paths: ['gains.natural_frequency_rad_s[3]', 'gains.natural_frequency_rad_s[4]', 'gains.natural_frequency_rad_s[5]']
+    paths: ['gains.natural_frequency_rad_s[4]', 'gains.natural_frequency_rad_s[5]', 'gains.natural_frequency_rad_s[6]']
     low: 0.3
     high: 3.0
     log: true
   look_ahead:
-    paths: ['reference.look_ahead_m[0]', 'reference.look_ahead_m[1]']
+    paths: ['reference.look_ahead_m[1]', 'reference.look_ahead_m[2]']
     low: 5.0
     high: 50.0
     log: true
   gamma:
-    paths: ['reference.adaptation_gain[0]', 'reference.adaptation_gain[1]']
+    paths: ['reference.adaptation_gain[1]', 'reference.adaptation_gain[2]']
     low: 0.0001
     high: 0.01
     log: true

@@ -16,12 +16,12 @@ entry:
       damping_ratio: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
 parameters:
   omega_position:
-    paths: ['gains.natural_frequency_rad_s[0]', 'gains.natural_frequency_rad_s[1]', 'gains.natural_frequency_rad_s[2]']
+    paths: ['gains.natural_frequency_rad_s[1]', 'gains.natural_frequency_rad_s[2]', 'gains.natural_frequency_rad_s[3]']
     low: 0.1
     high: 2.0
     log: true
   omega_attitude:
-    paths: ['gains.natural_frequency_rad_s[3]', 'gains.natural_frequency_rad_s[4]', 'gains.natural_frequency_rad_s[5]']
+    paths: ['gains.natural_frequency_rad_s[4]', 'gains.natural_frequency_rad_s[5]', 'gains.natural_frequency_rad_s[6]']
     low: 0.3
     high: 3.0
     log: true

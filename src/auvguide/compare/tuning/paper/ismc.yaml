@@ -18,12 +18,12 @@ entry:
       boundary_layer: [0.4, 0.4, 0.4, 0.4, 0.4, 0.4]
 parameters:
   omega_position:
-    paths: ['sliding_mode.lambda_rad_s[0]', 'sliding_mode.lambda_rad_s[1]', 'sliding_mode.lambda_rad_s[2]']
+    paths: ['sliding_mode.lambda_rad_s[1]', 'sliding_mode.lambda_rad_s[2]', 'sliding_mode.lambda_rad_s[3]']
     low: 0.1
     high: 2.0
     log: true
   omega_attitude:
-    paths: ['sliding_mode.lambda_rad_s[3]', 'sliding_mode.lambda_rad_s[4]', 'sliding_mode.lambda_rad_s[5]']
+    paths: ['sliding_mode.lambda_rad_s[4]', 'sliding_mode.lambda_rad_s[5]', 'sliding_mode.lambda_rad_s[6]']
     low: 0.3
     high: 3.0
     log: true

@@ -17,12 +17,12 @@ entry:
       pid_integral_ratio: 0.1
 parameters:
   omega_position:
-    paths: ['gains.natural_frequency_rad_s[0]', 'gains.natural_frequency_rad_s[1]', 'gains.natural_frequency_rad_s[2]']
+    paths: ['gains.natural_frequency_rad_s[1]', 'gains.natural_frequency_rad_s[2]', 'gains.natural_frequency_rad_s[3]']
     low: 0.2
     high: 3.0
     log: true
   omega_attitude:
-    paths: ['gains.natural_frequency_rad_s[3]', 'gains.natural_frequency_rad_s[4]', 'gains.natural_frequency_rad_s[5]']
+    paths: ['gains.natural_frequency_rad_s[4]', 'gains.natural_frequency_rad_s[5]', 'gains.natural_frequency_rad_s[6]']
     low: 0.3
     high: 4.0
     log: true
