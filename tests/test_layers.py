@@ -12,7 +12,17 @@ ROOT = Path(auvguide.__file__).parent
 LAYERS = [
     ("bottom", ["auvguide._version", "auvguide.errors", "auvguide.fields"]),
     ("core", ["auvguide.core"]),
-    ("files", ["auvguide.io", "auvguide.datafile", "auvguide.signals", "auvguide.plugins", "auvguide.run_folder"]),
+    (
+        "files",
+        [
+            "auvguide.io",
+            "auvguide.datafile",
+            "auvguide.signals",
+            "auvguide.plugins",
+            "auvguide.run_folder",
+            "auvguide.ocean",
+        ],
+    ),
     ("vehicles", ["auvguide.vehicles", "auvguide.sensors"]),
     ("missions", ["auvguide.missions"]),
     (

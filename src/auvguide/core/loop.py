@@ -28,7 +28,7 @@ from .control.stage import control_reset, control_step
 from .dynamics.integrator import all_finite, held_input_into, quaternion_rk4_step, rk4_step
 from .dynamics.kinematics import pitch_is_singular
 from .dynamics.rates import plant_input_force
-from .environment.stage import environment_init, environment_step
+from .environment.stage import environment_init, environment_sample, environment_step
 from .guidance.stage import guidance_init, guidance_reference, guidance_waypoints
 from .jit import kernel
 from .metrics import clear_outcome, metrics_control_sample, metrics_release, metrics_step
@@ -136,6 +136,7 @@ def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaterni
     clear_outcome(out)
     guidance_init(s.guidance, gstate, x0, waypoints)
     environment_init(s.environment, estate, dt, v_c)
+    environment_sample(s.environment, estate, x, 0.0, v_c)
     n_rec, k, recorded = 0, 0, False
     while True:
         t = k * dt
@@ -161,16 +162,17 @@ def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaterni
         if status >= 0:
             break
         # each choice tests a None-or-not argument, so numba prunes the forms a mission does not use
+        c_seen = (s.environment, estate, v_c, t)  # the current at each RK4 stage (environment.stage)
         if continuous is None:
             if quaternion is None:
-                rk4_step(s.plant, x, held_input_into(tau, ws), v_c, dt, ws, x_next)
+                rk4_step(s.plant, x, held_input_into(tau, ws), c_seen, dt, ws, x_next)
             else:
-                quaternion_rk4_step(s.plant, x, held_input_into(tau, ws), v_c, dt, ws, x_next)
+                quaternion_rk4_step(s.plant, x, held_input_into(tau, ws), c_seen, dt, ws, x_next)
         else:
             if quaternion is None:
-                rk4_step(s.plant, x, law, v_c, dt, ws, x_next)
+                rk4_step(s.plant, x, law, c_seen, dt, ws, x_next)
             else:
-                quaternion_rk4_step(s.plant, x, law, v_c, dt, ws, x_next)
+                quaternion_rk4_step(s.plant, x, law, c_seen, dt, ws, x_next)
         plant_input_force(s.plant, x, tau, v_c, ws, ls.force)
         metrics_step(
             s.metrics,
@@ -192,6 +194,7 @@ def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaterni
             break
         _copy(x_next, x)
         environment_step(s.environment, estate, rng, t, v_c)
+        environment_sample(s.environment, estate, x, t + dt, v_c)
         k += 1
         if (k & 4095) == 0:
             out.progress[0] = k

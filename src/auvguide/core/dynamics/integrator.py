@@ -55,6 +55,19 @@ def _input_rows(inp, stage, x, n, ws, u):
     return None
 
 
+def current_into(cur, stage, x, n, dt):
+    """The current the plant sees at RK4 stage ``stage`` (0..3) and stage state x: a (3,) array is
+    held over the step (returned as is); other providers (``environment.ocean``: the current
+    at the stage's position and time) register their own overload (``current_seen``)."""
+
+
+@overload(current_into, inline="always")
+def _current_held(cur, stage, x, n, dt):
+    if isinstance(cur, types.Array) and cur.ndim == 1:
+        return lambda cur, stage, x, n, dt: cur
+    return None
+
+
 @kernel(inline="always")
 def _state_rate(model, x, u, v_c_n, ws, xdot, n):
     """xdot of the 12-state Euler form or of the 13-state quaternion form (n, a constant)."""
@@ -70,19 +83,19 @@ def _rk4(model, x, inp, v_c_n, dt, ws, k1, k2, k3, k4, xs, x_next, n):
     input of each stage from its provider (``input_into``)."""
     u = ws.u_stage
     input_into(inp, 0, x, n, ws, u)
-    _state_rate(model, x, u, v_c_n, ws, k1, n)
+    _state_rate(model, x, u, current_into(v_c_n, 0, x, n, dt), ws, k1, n)
     for i in range(n):
         xs[i] = x[i] + 0.5 * dt * k1[i]
     input_into(inp, 1, xs, n, ws, u)
-    _state_rate(model, xs, u, v_c_n, ws, k2, n)
+    _state_rate(model, xs, u, current_into(v_c_n, 1, xs, n, dt), ws, k2, n)
     for i in range(n):
         xs[i] = x[i] + 0.5 * dt * k2[i]
     input_into(inp, 2, xs, n, ws, u)
-    _state_rate(model, xs, u, v_c_n, ws, k3, n)
+    _state_rate(model, xs, u, current_into(v_c_n, 2, xs, n, dt), ws, k3, n)
     for i in range(n):
         xs[i] = x[i] + dt * k3[i]
     input_into(inp, 3, xs, n, ws, u)
-    _state_rate(model, xs, u, v_c_n, ws, k4, n)
+    _state_rate(model, xs, u, current_into(v_c_n, 3, xs, n, dt), ws, k4, n)
     for i in range(n):
         x_next[i] = x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
 

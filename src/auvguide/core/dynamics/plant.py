@@ -11,7 +11,8 @@ which is exact for a constant irrotational current (Fossen 2021, §8.1).
 """
 
 from ..jit import kernel
-from .kinematics import attitude_trig_into, current_in_body_into, eta_dot_from_trig, rotation_from_trig
+from .current_seen import add_froude_krylov, current_seen_into
+from .kinematics import attitude_trig_into, eta_dot_from_trig, rotation_from_trig
 from .kinetics import hydro_forces_into
 
 
@@ -26,14 +27,15 @@ def plant_derivative(model, x, tau, v_c_n, ws, xdot):
     eta_dot_from_trig(trig, rot, nu, xdot[:6])
     relative_velocity_into(rot, v_c_n, nu, ws)
     hydro_forces_into(model, trig, nu, ws.nu_r, ws.rhs)
+    add_froude_krylov(-1.0, model.B, model.r_b, rot, v_c_n, ws.rhs)
     body_acceleration_into(model, tau, ws, xdot[6:])
 
 
 @kernel(inline="always")
 def relative_velocity_into(rot, v_c_n, nu, ws):
-    """ws.nu_c, ws.nu_c_dot of the current (kinematics.current_in_body_into) and ws.nu_r = nu - nu_c."""
+    """ws.nu_c, ws.nu_c_dot of the current, held or sampled (current_seen), and ws.nu_r = nu - nu_c."""
     nu_c, nu_r = ws.nu_c, ws.nu_r
-    current_in_body_into(rot, v_c_n, nu[3:], nu_c, ws.nu_c_dot)
+    current_seen_into(rot, v_c_n, nu, nu_c, ws.nu_c_dot)
     for i in range(6):
         nu_r[i] = nu[i] - nu_c[i]
 

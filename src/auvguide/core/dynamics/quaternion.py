@@ -14,6 +14,7 @@ step (the integrator does not keep |q| = 1 by itself).
 import numpy as np
 
 from ..jit import kernel
+from .current_seen import add_froude_krylov
 from .kinematics import pitch_is_singular, rotate
 from .kinetics import add_restoring_rotation, motion_forces_into
 from .plant import body_acceleration_into, relative_velocity_into
@@ -111,6 +112,7 @@ def plant_quaternion_derivative(model, x, tau, v_c_n, ws, xdot):
     relative_velocity_into(rot, v_c_n, nu, ws)
     motion_forces_into(model, nu, ws.nu_r, ws.rhs)
     add_restoring_rotation(rot, model.W, model.B, model.r_g, model.r_b, ws.rhs)  # g from R
+    add_froude_krylov(-1.0, model.B, model.r_b, rot, v_c_n, ws.rhs)
     body_acceleration_into(model, tau, ws, xdot[7:])
 
 

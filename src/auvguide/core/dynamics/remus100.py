@@ -37,7 +37,8 @@ import numpy as np
 
 from ..jit import kernel
 from ..records import make_record
-from .kinematics import attitude_trig_into, cross, current_in_body_into, eta_dot_from_trig, rotation_from_trig, skew
+from .current_seen import add_froude_krylov, add_yaw_current_rate, current_seen_into, held_part
+from .kinematics import attitude_trig_into, cross, eta_dot_from_trig, rotation_from_trig, skew
 from .kinetics import add_coriolis_times, add_restoring_rotation, rigid_body_mass
 
 CD_TABLE_MAX = 32  # rows of the cross-flow drag table the record can hold
@@ -368,11 +369,12 @@ def current_yaw_frame_into(rot, v_c_n, r, nu_c, nu_c_dot):
 
 
 @kernel(inline="always")
-def _current_into(p, rot, v_c_n, omega, nu_c, nu_c_dot):
+def _current_into(p, rot, v_c_n, nu, nu_c, nu_c_dot):
     if p.current_yaw_frame:
-        current_yaw_frame_into(rot, v_c_n, omega[2], nu_c, nu_c_dot)
+        current_yaw_frame_into(rot, held_part(v_c_n), nu[5], nu_c, nu_c_dot)
+        add_yaw_current_rate(rot, v_c_n, nu, nu_c_dot)
     else:
-        current_in_body_into(rot, v_c_n, omega, nu_c, nu_c_dot)
+        current_seen_into(rot, v_c_n, nu, nu_c, nu_c_dot)
 
 
 @kernel(inline="always")
@@ -406,7 +408,7 @@ def remus100_actuator_force_into(p, x, u_act, v_c_n, ws, tau):
     rotation_from_trig(ws.trig, rot)
     nu = x[6:]
     nu_c, nu_r = ws.nu_c, ws.nu_r
-    _current_into(p, rot, v_c_n, nu[3:], nu_c, ws.nu_c_dot)
+    _current_into(p, rot, v_c_n, nu, nu_c, ws.nu_c_dot)
     for i in range(6):
         nu_r[i] = nu[i] - nu_c[i]
     U = np.sqrt(nu[0] * nu[0] + nu[1] * nu[1] + nu[2] * nu[2])
@@ -421,7 +423,7 @@ def remus100_nu_dot_into(p, rot, nu, u_act, v_c_n, ws, nu_dot):
     remus100.m does. ws needs nu_c, nu_c_dot, nu_r, rhs, tmp6 (6 each), as workspace.Workspace.
     """
     nu_c, nu_c_dot, nu_r, rhs = ws.nu_c, ws.nu_c_dot, ws.nu_r, ws.rhs
-    _current_into(p, rot, v_c_n, nu[3:], nu_c, nu_c_dot)
+    _current_into(p, rot, v_c_n, nu, nu_c, nu_c_dot)
     for i in range(6):
         nu_r[i] = nu[i] - nu_c[i]
     u, v = nu[0], nu[1]
@@ -476,6 +478,8 @@ def remus100_nu_dot_into(p, rot, nu, u_act, v_c_n, ws, nu_dot):
         rhs[i] += A[i] * nu_c_dot[i]
     if p.current_yaw_frame:
         _add_yaw_frame_current_terms(p, nu, nu_c, nu_c_dot, rhs)
+    else:
+        add_froude_krylov(1.0, p.B, p.r_b, rot, v_c_n, rhs)
     for i in range(6):
         acc = 0.0
         for j in range(6):
