@@ -57,8 +57,9 @@ def ocean_record(current, profile=None, waves=None, grid_path="", origin=None, s
             n_table=len(profile.depths_m),
         )
         table_depth, table_velocity = np.zeros(MAX_TABLE), np.zeros((MAX_TABLE, 3))
-        table_depth[: len(profile.depths_m)] = profile.depths_m
-        table_velocity[: len(profile.velocity_m_s)] = profile.velocity_m_s
+        if profile.depths_m:
+            table_depth[: len(profile.depths_m)] = profile.depths_m
+            table_velocity[: len(profile.velocity_m_s)] = profile.velocity_m_s
         values.update(table_depth=table_depth, table_velocity=table_velocity)
     values["wave_depth"] = math.inf
     if waves is not None:
