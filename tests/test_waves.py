@@ -131,3 +131,16 @@ def test_a_sea_is_its_seed():
     for key in a:
         np.testing.assert_array_equal(a[key], b[key])
     assert not np.array_equal(a["phase"], c["phase"])
+
+
+def test_pierson_moskowitz_is_the_ittc_modified_spectrum_of_mss():
+    """MSS waveSpectrum.m's ITTC-modified Pierson-Moskowitz spectrum for (H_s, T_0):
+    S = A w^-5 exp(-B w^-4), A = 487 H_s^2 / T_0^4, B = 1949 / T_0^4 (Fossen 2021, §10.2.1), whose
+    peak, at w_0 = 2 pi / T_0, is 5/16 e^(-5/4) H_s^2 / w_0 (7.12 m^2 s for MSS wavedemo's H_s = 10 m,
+    T_0 = 5 s)."""
+    hs, t0 = 10.0, 5.0
+    w = np.linspace(1.0, 3.0, 200)  # (the rounded constants, where the spectrum is not negligible)
+    mss = 487.0 * hs**2 / t0**4 * w**-5 * np.exp(-1949.0 / t0**4 * w**-4)
+    np.testing.assert_allclose(spectrum(w, hs, t0, PIERSON_MOSKOWITZ), mss, rtol=2e-3)
+    w0 = 2 * math.pi / t0
+    assert spectrum(np.array([w0]), hs, t0, PIERSON_MOSKOWITZ)[0] == pytest.approx(7.124, abs=1e-3)
