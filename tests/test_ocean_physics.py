@@ -17,7 +17,6 @@ from auvguide.core.environment.ocean_record import ocean_record
 from auvguide.core.environment.ocean_section import Waves
 from auvguide.core.environment.section import Current
 from auvguide.core.workspace import make_workspace
-from auvguide.ocean import entry as _registers_the_ocean_model  # noqa: F401
 
 G = 9.81
 

@@ -24,7 +24,7 @@ from ..core.guidance import MODES
 from ..datafile import validate
 from ..fields import NonNegativeFloat, PositiveFloat, PositiveInt, Scale, Strict, Vec3
 from ..io import check_name
-from ..ocean import entry as _ocean  # noqa: F401  (registers current.model: ocean, docs/ocean.md)
+from ..ocean import entry as _ocean  # noqa: F401  (reads current_field files, docs/ocean.md)
 from ..plugins import load_plugins
 
 __all__ = ["MAX_STEPS", "MAX_SAMPLES", "REGISTRIES", "mission_file", "sections", "validate_mission"]

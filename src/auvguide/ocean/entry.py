@@ -1,24 +1,16 @@
-"""The ``ocean`` current model in the current registry (``core.environment.stage.CURRENTS``):
-the uniform current of ``current`` plus a depth profile (``current_profile``), a gridded field
-read from a NetCDF file (``current_field``) and a linear sea (``waves``), each optional
-(docs/ocean.md). Its kernels are ``core.environment.ocean``'s; the field is read here, checked
-against the mission before the run, and read again (cached) for each run's state.
+"""Gridded fields for the ``ocean`` current model (``core.environment.ocean_entry``): read from
+NetCDF (``netcdf``), checked against the mission before the run, and read again (cached) for
+each run's state. Importing this module installs them (``FIELD_FILES``; docs/ocean.md).
 """
 
 from __future__ import annotations
 
-import math
 from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 
-from ..core.environment import CURRENTS
-from ..core.environment.ocean import KERNELS, OceanSettings, make_ocean_state
-from ..core.environment.ocean_record import ocean_record
-from ..core.environment.ocean_section import CurrentField, CurrentProfile, Waves
-from ..core.environment.section import Current
-from ..core.registry import Entry
+from ..core.environment.ocean_entry import FIELD_FILES
 from ..errors import InputError
 from .netcdf import FieldError, Grid, read_field, start_seconds
 
@@ -73,46 +65,24 @@ def check_region(grid: Grid, points: np.ndarray, duration: float) -> None:
         raise FieldError("NaN velocities (land or missing data) in the cells the mission crosses")
 
 
-def _field_file(spec, context) -> str:
-    return str((Path(context.path).parent / spec.current_field.file).resolve())
-
-
-def _build(spec, context):
+def _prepare(spec, context):
+    """(path, origin, start) of the mission's field, read and checked before the run."""
     field = spec.current_field
-    start, grid_path, origin = math.nan, "", None
-    if field is not None:
-        grid_path = _field_file(spec, context)
-        origin = field.origin_deg
-        try:
-            if not Path(grid_path).is_file():
-                raise FieldError(f"no such file: {grid_path}")
-            start = start_seconds(load_grid(grid_path, origin), field.start_time)
-            grid = load_grid(grid_path, origin, start)
-            check_region(grid, np.asarray(context.waypoints, dtype=float), spec.simulation.time_limit_s)
-        except FieldError as err:
-            raise InputError(context.path, "current_field.file", str(err)) from None
-    return ocean_record(spec.current, spec.current_profile, spec.waves, grid_path, origin, start)
+    path = str((Path(context.path).parent / field.file).resolve())
+    try:
+        if not Path(path).is_file():
+            raise FieldError(f"no such file: {path}")
+        start = start_seconds(load_grid(path, field.origin_deg), field.start_time)
+        grid = load_grid(path, field.origin_deg, start)
+        check_region(grid, np.asarray(context.waypoints, dtype=float), spec.simulation.time_limit_s)
+    except FieldError as err:
+        raise InputError(context.path, "current_field.file", str(err)) from None
+    return path, field.origin_deg, start
 
 
-def _make_state(env):
-    if not env.gridded:
-        return make_ocean_state()
-    path = bytes(env.grid_path).rstrip(b"\0").decode()
-    origin = None if math.isnan(env.grid_origin[0]) else (float(env.grid_origin[0]), float(env.grid_origin[1]))
-    grid = load_grid(path, origin, float(env.grid_start))
-    return make_ocean_state(tuple(np.nan_to_num(a, nan=0.0) for a in grid.arrays()))
+def _load(path, origin, start):
+    """A run's grid arrays; NaN (outside the region checked) is still water."""
+    return tuple(np.nan_to_num(a, nan=0.0) for a in load_grid(path, origin, start).arrays())
 
 
-ENTRY = CURRENTS.register(
-    Entry(
-        name="ocean",
-        summary="a current varying in depth, space and time (profile, NetCDF field) plus waves",
-        dtype=OceanSettings,
-        kernels=KERNELS,
-        build=_build,
-        uses=("current.*", "current_profile.*", "current_field.*", "waves.*"),
-        sections={"current": Current, "current_profile": CurrentProfile, "current_field": CurrentField, "waves": Waves},
-        make_state=_make_state,
-    ),
-    builtin=True,
-)
+FIELD_FILES.update(prepare=_prepare, load=_load)
