@@ -26,14 +26,14 @@ def transect(depth, calm=False):
     m = variant("remus100-transect-waves", changes)
     rec, out = allocate(m)
     _, _, n = run_kernel(m, rec, out)
-    x, v_c, fins = rec.x[:n], rec.v_c[:n], rec.actuators[:n]
+    x, v_c, fins = rec.x[:n], rec.v_c[:n], rec.actuators[:n]  # fins: COLUMNS of core/actuators/fins.py
     leg = x[:, 1] > 250.0
     dz = x[leg, 2] - depth
     return {
         "rms_depth_error_m": float(np.sqrt(np.mean(dz**2))),
         "max_depth_error_m": float(np.abs(dz).max()),
         "rms_pitch_deg": float(np.degrees(np.sqrt(np.mean(x[leg, 4] ** 2)))),
-        "rms_stern_plane_deg": float(np.degrees(np.sqrt(np.mean(fins[leg, 1] ** 2)))),
+        "rms_stern_plane_deg": float(np.degrees(np.sqrt(np.mean(fins[leg, 4] ** 2)))),
         "rms_wave_speed_m_s": float(np.sqrt(np.mean(np.sum(v_c[leg] ** 2, axis=1)))),
     }
 

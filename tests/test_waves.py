@@ -144,3 +144,12 @@ def test_pierson_moskowitz_is_the_ittc_modified_spectrum_of_mss():
     np.testing.assert_allclose(spectrum(w, hs, t0, PIERSON_MOSKOWITZ), mss, rtol=2e-3)
     w0 = 2 * math.pi / t0
     assert spectrum(np.array([w0]), hs, t0, PIERSON_MOSKOWITZ)[0] == pytest.approx(7.124, abs=1e-3)
+
+
+def test_surface_elevation_of_a_track_is_the_kernels():
+    from auvguide.core.environment.waves import surface_elevation
+
+    env, state = sea(significant_height_m=2.0, peak_period_s=7.0, components=30, spreading=1.0)
+    t, n, e = np.linspace(0, 50, 11), np.linspace(-5, 40, 11), np.linspace(3, -8, 11)
+    kernel = [sample(env, state, (a, b, 4.0), c)[1] for a, b, c in zip(n, e, t)]
+    np.testing.assert_allclose(surface_elevation(env, t, n, e), kernel, atol=1e-12)

@@ -181,3 +181,17 @@ def add_waves(env, pn, pe, pd, t, out):
             out[3, 2] -= k * fv * c * sx
             out[4, 2] += k * fh * s  # d F_v / dz = -k F_h
     return eta
+
+
+def surface_elevation(env, t, north, east):
+    """eta (m, up) of the sea of an OceanSettings record at times t (s) and horizontal positions
+    north, east (m; arrays of one shape): the elevation above a recorded track, the same sum the
+    kernel evaluates (``add_waves``), here in numpy."""
+    t, north, east = (np.asarray(a, dtype=float)[..., None] for a in (t, north, east))
+    n = int(env.n_waves)
+    theta = (
+        env.wave_k[:n] * (env.wave_cos[:n] * north + env.wave_sin[:n] * east)
+        - env.wave_omega[:n] * t
+        + env.wave_phase[:n]
+    )
+    return np.sum(env.wave_amplitude[:n] * np.cos(theta), axis=-1)
