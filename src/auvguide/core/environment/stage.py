@@ -50,9 +50,9 @@ def _environment_step(env, estate, rng, t, v_c):
 @overload(current_into)
 def _current_of_stage(cur, stage, x, n, dt):
     """The current the plant sees at an RK4 stage, handed over by the loop as the tuple
-    (env, estate, v_c, t): v_c itself (held) for a model without an ``at_stage`` kernel; else that kernel's sample
-    ((5, 3): the current, its rate and gradient, docs/model.md §2.2) at the stage's position and
-    time. Chosen by the record type when the integrator compiles."""
+    (env, estate, v_c, t): v_c itself (held) for a model without an ``at_stage`` kernel, else
+    that kernel's sample ((5, 3): the current, its rate and gradient, docs/model.md §2.2) at the
+    stage's position and time. Chosen by the record type when the integrator compiles."""
     if not (isinstance(cur, types.BaseTuple) and len(cur) == 4 and isinstance(cur[0], types.Record)):
         return None
     at = CURRENTS.for_type(cur[0]).kernels.get("at_stage")
