@@ -6,10 +6,10 @@ v_uniform is the Gauss-Markov (or constant) current of ``current`` (advanced onc
 held within it, §5), v_profile a depth profile (``profile``), v_grid an interpolated field
 (``grid``, its arrays in the model's state, read from a file outside ``core``), v_waves the
 particle velocity of a linear sea (``waves``). Every part but the first varies along the path,
-so the plant samples the sum at each RK4 stage, with its time derivative and gradient
-(``current_seen``, docs/model.md §2.2; the ``at_stage`` kernel, read by ``stage._current_of_stage``); the law
-and the record see the
-current at the vehicle at the start of each step (``stage.environment_sample``).
+so the plant samples the sum at each RK4 stage, with its time derivative and gradient (the
+``at_stage`` kernel, which ``stage._current_of_stage`` hands the plant; ``current_seen``,
+docs/model.md §2.2); the law and the record see the current at the vehicle at the start of
+each step (the ``sample`` kernel, ``stage.environment_sample``).
 """
 
 from collections import namedtuple
