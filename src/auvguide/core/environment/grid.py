@@ -36,30 +36,36 @@ def bracket(axis, v):
 @kernel(inline="always")
 def add_grid(t_axis, z_axis, n_axis, e_axis, velocity, pn, pe, pd, t, out):
     """out (5, 3) += the interpolated current at (pn, pe, pd) and time t: out[0] the velocity,
-    out[1] its time derivative, out[2 + i, j] = d v_i / d x_j (x = north, east, down)."""
+    out[1] its time derivative, out[2 + i, j] = d v_i / d x_j (x = north, east, down).
+    velocity: the grid's (n_t, n_z, n_north, n_east, 3) values, flattened (C order)."""
     it0, it1, wt, dwt = bracket(t_axis, t)
     iz0, iz1, wz, dwz = bracket(z_axis, pd)
     in0, in1, wn, dwn = bracket(n_axis, pn)
     ie0, ie1, we, dwe = bracket(e_axis, pe)
+    nz, nn, ne = z_axis.shape[0], n_axis.shape[0], e_axis.shape[0]
     for a in range(2):
         it = it1 if a else it0
         ft, gt = (wt, dwt) if a else (1.0 - wt, -dwt)
         for b in range(2):
             iz = iz1 if b else iz0
             fz, gz = (wz, dwz) if b else (1.0 - wz, -dwz)
+            row_tz = (it * nz + iz) * nn
             for c in range(2):
                 i_n = in1 if c else in0
                 fn, gn = (wn, dwn) if c else (1.0 - wn, -dwn)
+                row = (row_tz + i_n) * ne
                 for d in range(2):
                     ie = ie1 if d else ie0
                     fe, ge = (we, dwe) if d else (1.0 - we, -dwe)
-                    w_v = ft * fz * fn * fe
-                    w_t = gt * fz * fn * fe
-                    w_n = ft * fz * gn * fe
-                    w_e = ft * fz * fn * ge
-                    w_z = ft * gz * fn * fe
+                    base = (row + ie) * 3
+                    ftz, ffe = ft * fz, fn * fe
+                    w_v = ftz * ffe
+                    w_t = gt * fz * ffe
+                    w_n = ftz * gn * fe
+                    w_e = ftz * fn * ge
+                    w_z = ft * gz * ffe
                     for i in range(3):
-                        v = velocity[it, iz, i_n, ie, i]
+                        v = velocity[base + i]
                         out[0, i] += w_v * v
                         out[1, i] += w_t * v
                         out[2 + i, 0] += w_n * v

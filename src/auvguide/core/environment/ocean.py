@@ -78,8 +78,8 @@ elevation above the vehicle (m, up)."""
 
 OceanState = namedtuple("OceanState", ["record", "t", "z", "north", "east", "velocity"])
 OceanState.__doc__ = """The model's state for one run: an OceanRecord and the grid (axes t (s), z (m,
-down), north, east (m); velocity (n_t, n_z, n_north, n_east, 3), NED m/s), one node of zeros
-when there is none."""
+down), north, east (m); velocity (n_t, n_z, n_north, n_east, 3), NED m/s, flattened in C order),
+one node of zeros when there is none."""
 
 __all__ = ["OceanSettings", "OceanState", "make_ocean_state", "ocean_into"]
 
@@ -90,8 +90,10 @@ def make_ocean_state(grid=None):
     if grid is None:
         one = np.zeros(1)
         grid = (one, one.copy(), one.copy(), one.copy(), np.zeros((1, 1, 1, 1, 3)))
-    arrays = [np.ascontiguousarray(a, dtype=float) for a in grid]
-    return OceanState(record, *arrays)
+    t, z, north, east, velocity = (np.ascontiguousarray(a, dtype=float) for a in grid)
+    if velocity.shape != (t.size, z.size, north.size, east.size, 3):
+        raise ValueError(f"velocity of shape {velocity.shape} on axes of {t.size, z.size, north.size, east.size}")
+    return OceanState(record, t, z, north, east, velocity.reshape(-1))
 
 
 @kernel(inline="always")
