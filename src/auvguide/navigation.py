@@ -218,3 +218,52 @@ def navigation_metrics(nav, x):
         out[f"nis_{aid}_inside_95"] = float(np.mean(inside))
         out[f"nis_{aid}_updates"] = int(updated.sum())
     return out
+
+
+def loop_navigation_summary(t, x, x_hat, true_closest, closest):
+    """The navigation figures of a run on the estimate, from its recorded truth x and estimate
+    x_hat (n, 12): position error (|p - p_hat|, m) RMS, max and final; horizontal drift per
+    distance travelled at the end (-); attitude error RMS (rad; the Euler angles' differences,
+    yaw wrapped) and velocity error RMS (m/s, {b}); and per waypoint the true miss distance (the
+    true closest approach while it was active, m) beside the believed one (the estimate's,
+    judged by the waypoint manager).
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Recorded times (n,), s.
+    x, x_hat : numpy.ndarray
+        Recorded true states and estimates (n, 12).
+    true_closest, closest : numpy.ndarray
+        True and believed closest approach per waypoint (n_wp,), m (inf: never active).
+    """
+    dp = x[:, :3] - x_hat[:, :3]
+    norm = np.linalg.norm(dp, axis=1)
+    datt = x[:, 3:6] - x_hat[:, 3:6]
+    datt[:, 2] = (datt[:, 2] + np.pi) % (2.0 * np.pi) - np.pi
+    travelled = float(np.sum(np.linalg.norm(np.diff(x[:, :3], axis=0), axis=1))) if len(t) > 1 else 0.0
+    finite = lambda a: [float(v) if np.isfinite(v) else None for v in a]
+    return {
+        "position_error_rms_m": _rms(norm),
+        "position_error_max_m": float(np.max(norm)) if norm.size else float("nan"),
+        "position_error_final_m": float(norm[-1]) if norm.size else float("nan"),
+        "distance_m": travelled,
+        "drift_per_distance": float(np.linalg.norm(dp[-1, :2]) / travelled) if travelled > 0 else float("nan"),
+        "attitude_error_rms_rad": _rms(np.linalg.norm(datt, axis=1)),
+        "velocity_error_rms_m_s": _rms(np.linalg.norm(x[:, 6:9] - x_hat[:, 6:9], axis=1)),
+        "true_miss_m": finite(true_closest),
+        "believed_miss_m": finite(closest),
+    }
+
+
+def navigation_fields(mission, rec, n, navigation, closest):
+    """The Result fields of a run's navigation (none on the truth): the recorded columns and
+    the summary (``loop_navigation_summary``; closest: the believed closest approaches)."""
+    if navigation is None or mission.navigation is None:
+        return {}
+    columns = mission.navigation.columns
+    table = rec.navigation[:n]
+    summary = {}
+    if n > 0 and table.shape[1] == len(columns):
+        summary = loop_navigation_summary(rec.t[:n], rec.x[:n], table[:, :12], navigation.true_closest, closest)
+    return {"navigation": table, "navigation_columns": list(columns), "navigation_summary": summary}

@@ -89,6 +89,9 @@ class Result:
     )  # channel -> (lower, upper), e.g. thruster forces (N)
     guidance: np.ndarray = field(repr=False, default_factory=lambda: np.empty((0, 0)))  # guidance columns
     guidance_columns: list = field(repr=False, default_factory=list)
+    navigation: np.ndarray = field(repr=False, default_factory=lambda: np.empty((0, 0)))  # the estimate's columns
+    navigation_columns: list = field(repr=False, default_factory=list)  # none on the truth
+    navigation_summary: dict = field(repr=False, default_factory=dict)  # true miss distances, errors
     settings: dict = field(default_factory=dict, repr=False)
     current_model: str = "none"
     hit_radius_m: float = float("nan")  # within this distance the guidance counts a waypoint as hit
@@ -208,13 +211,18 @@ class Result:
             "actuator_saturated_fraction": self.actuator_saturated_fraction,
             "actuator_limits": {name: list(bounds) for name, bounds in self.actuator_limits.items()},
             "columns": {"actuators": list(self.actuator_columns), "guidance": list(self.guidance_columns)},
+            **(
+                {"navigation": {**self.navigation_summary, "columns": list(self.navigation_columns)}}
+                if self.navigation_columns
+                else {}
+            ),
         }
 
     @property
     def columns(self):
         """The CSV's column names, with units: COLUMNS, then the actuator model's, then the
-        guidance mode's."""
-        return COLUMNS + list(self.actuator_columns) + list(self.guidance_columns)
+        guidance mode's, then the navigation's (on the estimate)."""
+        return COLUMNS + list(self.actuator_columns) + list(self.guidance_columns) + list(self.navigation_columns)
 
     def table(self):
         """Columns of the CSV as one (n, len(self.columns)) array."""
@@ -230,6 +238,7 @@ class Result:
                 self.active + 1,
                 self.actuators.reshape(len(self.t), -1),
                 self.guidance.reshape(len(self.t), -1),
+                self.navigation.reshape(len(self.t), -1),
             ]
         )
 
@@ -317,7 +326,8 @@ def load_result(folder):
     if (
         not isinstance(groups, dict)
         or not all(isinstance(groups.get(k), list) for k in ("actuators", "guidance"))
-        or columns[len(COLUMNS) :] != groups["actuators"] + groups["guidance"]
+        or columns[len(COLUMNS) :]
+        != groups["actuators"] + groups["guidance"] + (summary.get("navigation") or {}).get("columns", [])
     ):
         raise InputError(
             Path(folder) / "summary.json",
@@ -326,6 +336,7 @@ def load_result(folder):
             "after the common ones (a run folder of another auvguide version?)",
         )
     actuator_columns, guidance_columns = list(groups["actuators"]), list(groups["guidance"])
+    navigation_columns = list((summary.get("navigation") or {}).get("columns", []))
     codes = {message: code for code, message in MESSAGES.items()}
     wps = summary["waypoints"]
     settings = summary.get("settings") or {}
@@ -363,6 +374,9 @@ def load_result(folder):
         actuator_limits={name: tuple(bounds) for name, bounds in (summary.get("actuator_limits") or {}).items()},
         guidance=block(guidance_columns) if guidance_columns else np.empty((len(ts["t_s"]), 0)),
         guidance_columns=guidance_columns,
+        navigation=block(navigation_columns) if navigation_columns else np.empty((len(ts["t_s"]), 0)),
+        navigation_columns=navigation_columns,
+        navigation_summary={k: v for k, v in (summary.get("navigation") or {}).items() if k != "columns"},
         current_model=summary.get("current_model", "none"),
         hit_radius_m=_number(summary.get("hit_radius_m")),
         wall_time_s=float(summary.get("wall_time_s", 0.0)),

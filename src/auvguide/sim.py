@@ -20,6 +20,7 @@ from .core.records import replace_record
 from .core.status import MESSAGES
 from .core.workspace import make_workspace
 from .missions import load_mission
+from .navigation import navigation_fields
 from .results import Result
 
 
@@ -37,14 +38,17 @@ def allocate(mission, record=True):
         np.zeros((n_wp, metrics.N_LEG)),
         np.zeros(1, np.int64),
     )
-    return empty_record(n_rec, len(mission.actuator_columns), len(mission.guidance_columns)), out
+    nav = mission.navigation
+    n_nav = len(nav.columns) if nav is not None and record else 0
+    return empty_record(n_rec, len(mission.actuator_columns), len(mission.guidance_columns), n_nav), out
 
 
-def run_kernel(mission, rec, out, record=True, notice=None):
+def run_kernel(mission, rec, out, record=True, notice=None, navigation=None):
     """Call the core loop for mission. Returns (status, steps, samples).
 
     notice(line) is called first when the loop must be compiled for this mission's stages
-    (no compiled copy in this process or in the kernel cache): one line saying so."""
+    (no compiled copy in this process or in the kernel cache): one line saying so. navigation:
+    the run's Navigation on the estimate (default: a fresh one, ``mission.navigation.make``)."""
     stages = mission.stages
     if not record:
         stages = stages._replace(loop=replace_record(stages.loop, record_every=0))
@@ -64,6 +68,10 @@ def run_kernel(mission, rec, out, record=True, notice=None):
         continuous_input(stages),
         plant_attitude(stages),
     )
+    if mission.navigation is not None:  # the loop on the estimate (core/navigation.py)
+        if navigation is None:
+            navigation = mission.navigation.make(mission.x0, len(mission.waypoints))
+        args += (navigation,)
     marker = _compiled_marker(loop, args)
     start = time.perf_counter()
     if marker is not None and notice is not None:
@@ -134,10 +142,11 @@ def simulate(mission, progress=None, notice=_stderr):
     rec, out = allocate(mission)
     box = {}
     start = time.perf_counter()
+    nav = mission.navigation.make(mission.x0, len(mission.waypoints)) if mission.navigation is not None else None
 
     def work():
         try:
-            box["value"] = run_kernel(mission, rec, out, notice=notice)
+            box["value"] = run_kernel(mission, rec, out, notice=notice, navigation=nav)
         except BaseException as err:  # re-raised in the caller's thread
             box["error"] = err
 
@@ -152,11 +161,12 @@ def simulate(mission, progress=None, notice=_stderr):
     status, steps, n = box["value"]
     if progress is not None:
         progress(steps, mission.loop.n_steps_max, int(np.isfinite(out.hit_time).sum()))
-    return make_result(mission, status, steps, n, rec, out, time.perf_counter() - start)
+    return make_result(mission, status, steps, n, rec, out, time.perf_counter() - start, nav)
 
 
-def make_result(mission, status, steps, n, rec, out, wall_time=0.0):
-    """Result from the kernel's outputs (the first n recorded samples)."""
+def make_result(mission, status, steps, n, rec, out, wall_time=0.0, navigation=None):
+    """Result from the kernel's outputs (the first n recorded samples; navigation: the run's
+    Navigation on the estimate, for the true miss distances)."""
     run_metrics, leg_metrics = metrics.finalize(out.run, out.legs)
     if mission.follows_path:  # the pose task's tracking error does not apply
         run_metrics["max_tracking_error_m"] = None
@@ -195,4 +205,5 @@ def make_result(mission, status, steps, n, rec, out, wall_time=0.0):
         current_model=mission.spec.current.model,
         wall_time_s=wall_time,
         hit_radius_m=float(mission.entries.mode.trait("hit_radius")(mission.spec)),
+        **navigation_fields(mission, rec, n, navigation, out.closest),
     )

@@ -1,6 +1,8 @@
 """The closed loop: one stage of each kind per step, composed and nothing else (docs/model.md §9).
 
 Per plant step k (t = k dt):
+ 0. navigation, on the estimate only (``core/navigation.py``): the sensors sample the truth and
+    the estimator updates x_hat, which guidance and control then read in place of x;
  1. guidance: the waypoint manager (hit, release, closest approach; a release resets the
     controller's integral), then, at a control sample, the reference of the active waypoint;
  2. control, at a control sample (every ``control_every`` steps): the law, saturation and
@@ -32,6 +34,7 @@ from .environment.stage import environment_init, environment_step
 from .guidance.stage import guidance_init, guidance_reference, guidance_waypoints
 from .jit import kernel
 from .metrics import clear_outcome, metrics_control_sample, metrics_release, metrics_step
+from .navigation import navigation_init, navigation_record, navigation_step, navigation_truth
 from .recording import record_sample
 from .status import FINISHED, NON_FINITE, PITCH_SINGULAR, TIME_LIMIT
 
@@ -108,14 +111,16 @@ def _copy(source, target):
         target[i] = source[i]
 
 
-def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaternion):
+def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaternion, navigation=None):
     """Run one mission of stages s (a Stages) from x0 with the stages' states (a States). ws,
     wsc: the plant's and the controller's workspaces; ls: the loop's own state
     (make_loop_state); rec: a Record (``recording``), out: an Outcome (``metrics``);
     continuous: None (the plant input is held over each step) or True (continuous control: the
     law at every RK4 stage, ``continuous_input``); quaternion: None (the
     Euler attitude) or True (the unit quaternion, ``plant_attitude``). None is a type of its own,
-    so a mission compiles only the input and attitude forms it uses.
+    so a mission compiles only the input and attitude forms it uses. navigation: None (guidance
+    and control read the true state) or a Navigation (``core/navigation.py``: they read the
+    estimate x_hat; the metrics, the recording's state and the stops stay on the truth).
     Returns (status, steps_done, samples_recorded)."""
     x, x_next, ref, e, tau_cmd, tau, v_c, sat, active = (
         ls.x,
@@ -134,18 +139,26 @@ def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaterni
     law = ContinuousInput(s.control, s.controller_model, cstate, ref, v_c, wsc, e, sat)  # used if continuous
     _copy(x0, x)
     clear_outcome(out)
+    xg = x  # the state guidance and control read: the truth, or the estimate
+    if navigation is not None:
+        xg = navigation.state.x_hat
+        navigation_init(navigation, x0)
     guidance_init(s.guidance, gstate, x0, waypoints)
     environment_init(s.environment, estate, dt, v_c)
     n_rec, k, recorded = 0, 0, False
     while True:
         t = k * dt
-        released = guidance_waypoints(s.guidance, gstate, waypoints, x, t, dt, ws, active, out.hit_time, out.closest)
+        if navigation is not None:
+            navigation_step(navigation, k, t, dt, x)
+        released = guidance_waypoints(s.guidance, gstate, waypoints, xg, t, dt, ws, active, out.hit_time, out.closest)
         if released >= 0.0:
             metrics_release(s.metrics, out, released, dt)
             control_reset(s.control, cstate)
+        if navigation is not None:
+            navigation_truth(navigation, x, waypoints, active)
         if k % loop.control_every == 0:
-            guidance_reference(s.guidance, gstate, waypoints, x, t, dt_c, active, ref)
-            control_step(s.control, s.controller_model, cstate, x, ref, v_c, dt_c, wsc, e, tau_cmd, sat)
+            guidance_reference(s.guidance, gstate, waypoints, xg, t, dt_c, active, ref)
+            control_step(s.control, s.controller_model, cstate, xg, ref, v_c, dt_c, wsc, e, tau_cmd, sat)
             metrics_control_sample(s.metrics, out, e, dt)
         allocation_error = actuator_step(s.actuators, astate, tau_cmd, dt, ls.actuator_out, ls.actuator_sat, sat, tau)
         recorded = loop.record_every > 0 and k % loop.record_every == 0
@@ -153,6 +166,8 @@ def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaterni
             record_sample(
                 rec, n_rec, t, x, ref, tau, v_c, min(active[0], n_wp - 1), s, cstate, gstate, ls.actuator_out, ws
             )
+            if navigation is not None:
+                navigation_record(navigation, rec.navigation[n_rec])
             n_rec += 1
         status = _stop(loop, k, active[0] >= n_wp)
         if quaternion is None:  # the Euler form's singularity (a None argument: pruned when compiled)
@@ -199,6 +214,8 @@ def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaterni
         record_sample(
             rec, n_rec, k * dt, x, ref, tau, v_c, min(active[0], n_wp - 1), s, cstate, gstate, ls.actuator_out, ws
         )
+        if navigation is not None:
+            navigation_record(navigation, rec.navigation[n_rec])
         n_rec += 1
     out.progress[0] = k
     return status, k, n_rec

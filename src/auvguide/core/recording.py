@@ -1,8 +1,9 @@
 """The recording stage: one sample of the time series every ``record_every`` steps.
 
 A Record holds, preallocated by the caller: t (n), x (n, 12), eta_d, e, tau, tau_eta (n, 6),
-v_c (n, 3), the active waypoint index (n, int64), the actuator model's columns (n, k) and the
-guidance mode's columns (n, k_g) (their names: the entries' ``columns``). eta_d is the
+v_c (n, 3), the active waypoint index (n, int64), the actuator model's columns (n, k), the
+guidance mode's columns (n, k_g) (their names: the entries' ``columns``) and the navigation's
+columns (n, k_n; none on the truth; written by ``core/navigation.py: navigation_record``). eta_d is the
 reference of the last control sample (held); e is the law's error at the recorded step
 against it; tau is the body force the plant's input produces (``rates.plant_input_force``:
 the input itself for a body-force plant) and tau_eta = J^-T tau = [R tau_lin; T^-T tau_ang]
@@ -19,14 +20,16 @@ from .dynamics.rates import plant_input_force
 from .guidance.stage import guidance_columns_into
 from .jit import kernel
 
-Record = namedtuple("Record", ["t", "x", "eta_d", "e", "tau", "tau_eta", "v_c", "active", "actuators", "guidance"])
+Record = namedtuple(
+    "Record", ["t", "x", "eta_d", "e", "tau", "tau_eta", "v_c", "active", "actuators", "guidance", "navigation"]
+)
 Record.__doc__ = __doc__
 
 __all__ = ["Record", "empty_record", "record_sample"]
 
 
 @kernel()
-def empty_record(n, n_actuator_columns, n_guidance_columns):
+def empty_record(n, n_actuator_columns, n_guidance_columns, n_navigation_columns=0):
     """A Record of n samples (n may be 0 when nothing is recorded)."""
     return Record(
         np.empty(n),
@@ -39,6 +42,7 @@ def empty_record(n, n_actuator_columns, n_guidance_columns):
         np.empty(n, np.int64),
         np.empty((n, n_actuator_columns)),
         np.empty((n, n_guidance_columns)),
+        np.empty((n, n_navigation_columns)),
     )
 
 

@@ -19,6 +19,7 @@ import numpy as np
 from ..core.loop import Stages, States
 from ..datafile import builtin_names, read_yaml, resolve_builtin
 from ..errors import InputError
+from ..sensors.setup import build_navigation
 from ..vehicles import load_vehicle
 from . import paths
 from .schema import validate_mission
@@ -43,6 +44,7 @@ class Mission:
     waypoints: np.ndarray = field(repr=False)  # (n, 3) NED, m
     x0: np.ndarray = field(repr=False)  # (12,) [eta, nu]
     stages: Stages = field(repr=False)  # every record the kernel takes
+    navigation: object = field(repr=False, default=None)  # None (the truth) or sensors.setup.NavigationSetup
 
     @property
     def entries(self) -> Chosen:
@@ -68,7 +70,7 @@ class Mission:
     def builtin_stages(self):
         """True when every implementation it runs ships with the package (its loop is cached on
         disk; see core/registry.py)."""
-        return all(e.builtin for e in self.entries)
+        return all(e.builtin for e in self.entries) and (self.navigation is None or self.navigation.builtin)
 
     def make_states(self) -> States:
         """Fresh stage states for one run (each entry's ``make_state``)."""
@@ -188,9 +190,10 @@ def build_mission(spec, path):
     controller = _vehicle(c.vehicle, path, "controller.vehicle") if c.vehicle else vehicle
     controller = controller.with_model_errors(**controller_scales(spec))
     stages = build_stages(spec, vehicle, controller, waypoints, path)
+    navigation = build_navigation(spec, path)
     for array in (waypoints, x0):
         array.flags.writeable = False
-    return Mission(spec.name, str(path), spec, vehicle, controller, waypoints, x0, stages)
+    return Mission(spec.name, str(path), spec, vehicle, controller, waypoints, x0, stages, navigation)
 
 
 def _vehicle(name, path, field_name):

@@ -25,6 +25,7 @@ from ..datafile import validate
 from ..fields import NonNegativeFloat, PositiveFloat, PositiveInt, Scale, Strict, Vec3
 from ..io import check_name
 from ..plugins import load_plugins
+from ..sensors.section import NavigationSection
 
 __all__ = ["MAX_STEPS", "MAX_SAMPLES", "REGISTRIES", "mission_file", "sections", "validate_mission"]
 
@@ -167,6 +168,7 @@ class MissionBase(Strict):
     acceptance_radius_m: PositiveFloat = 0.1
     saturation: StrictBool = False
     simulation: Simulation = Simulation()
+    navigation: Optional[NavigationSection] = None  # None: the truth (docs/navigation.md)
 
     @field_validator("name")
     @classmethod
