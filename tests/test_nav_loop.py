@@ -107,8 +107,11 @@ def _preset(path, kind, **values):
 
 def test_near_perfect_sensors_steer_the_vehicle_as_the_truth_does(tmp_path):
     """With sensors of almost no noise, bias or scale error, the loop on the estimate flies the
-    truth loop's path: the difference is the filter's mechanisation over the step against the
-    plant's RK4 (the IMU samples at the step's ends), a few millimetres over 30 s."""
+    truth loop's path: the IMU outputs its means over each step (``imu.step_means``), on which
+    the mechanisation lands on the true attitude and velocity at the step's end; what is left
+    is the position's (the held specific force against the plant's RK4) and the sensors' 1e-9
+    noise: about 10 micrometres over 30 s (with the IMU sampled at the step's start instead,
+    2 mm)."""
     imu = _preset(
         tmp_path / "imu.yaml",
         "imu",
@@ -149,10 +152,9 @@ def test_near_perfect_sensors_steer_the_vehicle_as_the_truth_does(tmp_path):
     a, b = simulate(truth, notice=None), simulate(estimate, notice=None)
     gap = np.linalg.norm(a.x[:, :3] - b.x[:, :3], axis=1)
     nav_error = np.linalg.norm(b.x[:, :3] - b.navigation[:, :3], axis=1)
-    assert gap.max() < 5e-3, gap.max()
-    assert nav_error.max() < 5e-3, nav_error.max()
-    print("GAP", gap.max(), nav_error.max(), np.abs(a.x[:, 3:6] - b.x[:, 3:6]).max(axis=0))
-    assert np.abs(a.x[:, 3:6] - b.x[:, 3:6]).max() < 2e-3
+    assert gap.max() < 1e-4, gap.max()
+    assert nav_error.max() < 1e-4, nav_error.max()
+    assert np.abs(a.x[:, 3:6] - b.x[:, 3:6]).max() < 2e-5
 
 
 def _refusal(changes):

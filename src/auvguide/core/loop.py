@@ -26,7 +26,7 @@ from numba import njit
 
 from .actuators.stage import CHANNELS_MAX, COLUMNS_MAX, actuator_step
 from .control.continuous import ContinuousInput
-from .control.stage import control_reset, control_step
+from .control.stage import control_error, control_reset, control_step
 from .dynamics.integrator import all_finite, held_input_into, quaternion_rk4_step, rk4_step
 from .dynamics.kinematics import pitch_is_singular
 from .dynamics.rates import plant_input_force
@@ -34,7 +34,13 @@ from .environment.stage import environment_init, environment_step
 from .guidance.stage import guidance_init, guidance_reference, guidance_waypoints
 from .jit import kernel
 from .metrics import clear_outcome, metrics_control_sample, metrics_release, metrics_step
-from .navigation import navigation_init, navigation_record, navigation_step, navigation_truth
+from .navigation import (
+    navigation_init,
+    navigation_record,
+    navigation_release_distance,
+    navigation_step,
+    navigation_truth,
+)
 from .recording import record_sample
 from .status import FINISHED, NON_FINITE, PITCH_SINGULAR, TIME_LIMIT
 
@@ -149,9 +155,11 @@ def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaterni
     while True:
         t = k * dt
         if navigation is not None:
-            navigation_step(navigation, k, t, dt, x)
+            navigation_step(navigation, t, dt, x)
         released = guidance_waypoints(s.guidance, gstate, waypoints, xg, t, dt, ws, active, out.hit_time, out.closest)
         if released >= 0.0:
+            if navigation is not None:  # the metric on the truth: the true distance at the release
+                released = navigation_release_distance(navigation, x, waypoints, active)
             metrics_release(s.metrics, out, released, dt)
             control_reset(s.control, cstate)
         if navigation is not None:
@@ -159,7 +167,11 @@ def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaterni
         if k % loop.control_every == 0:
             guidance_reference(s.guidance, gstate, waypoints, xg, t, dt_c, active, ref)
             control_step(s.control, s.controller_model, cstate, xg, ref, v_c, dt_c, wsc, e, tau_cmd, sat)
-            metrics_control_sample(s.metrics, out, e, dt)
+            if navigation is None:
+                metrics_control_sample(s.metrics, out, e, dt)
+            else:  # the metric on the truth: the law's error at the true state
+                control_error(s.control, cstate, x, ref, ws, navigation.state.e_true)
+                metrics_control_sample(s.metrics, out, navigation.state.e_true, dt)
         allocation_error = actuator_step(s.actuators, astate, tau_cmd, dt, ls.actuator_out, ls.actuator_sat, sat, tau)
         recorded = loop.record_every > 0 and k % loop.record_every == 0
         if recorded:

@@ -3,12 +3,14 @@
 A mission that navigates on an estimate hands the loop a ``Navigation`` (else None: the loop on
 the truth, compiled without any of this). Per step k (t = k dt), before guidance:
 
-    nu_dot = (nu_k - nu_{k-1}) / dt      (0 at k = 0: the mean body acceleration over the
-                                          step that ended at t, what the IMU senses)
-    sensor_step(...)                     (the sensors due at k sample the truth x_k)
+    sensor_step(...)                     (the sensors due at k sample the truth x_k; the IMU
+                                          its means over the step that ends at t, from the
+                                          truth at the step's ends; at k = 0 the body
+                                          acceleration, not known before the first step, is 0)
     estimator_update(...) -> x_hat_k     (what guidance and control read)
 
-and after guidance, the true distance to the active waypoint, whose least value while that
+the metrics on the truth (the law's error at the true state at each control sample, the true
+distance to a waypoint at its release), and after guidance, the true distance to the active waypoint, whose least value while that
 waypoint is active is the true miss distance (the waypoint manager judges its acceptance on
 the estimate, as a real vehicle does).
 """
@@ -34,19 +36,19 @@ NavigationState = np.dtype(
     [
         ("x_hat", "f8", (12,)),
         ("x0_hat", "f8", (12,)),
-        ("x_prev", "f8", (12,)),
         ("nu_dot", "f8", (6,)),
+        ("e_true", "f8", (6,)),
         ("n_estimator_columns", "i8"),
     ]
 )
-"""The estimate (12), the initial estimate, the previous true state, the body acceleration
-over the last step, and how many recorded columns the estimator has (the sensors' follow)."""
+"""The estimate (12), the initial estimate, the body acceleration the sensors are given (0), the law's error at the true state (for the metrics), and how many recorded columns the estimator has (the sensors' follow)."""
 
 __all__ = [
     "Navigation",
     "NavigationState",
     "navigation_init",
     "navigation_record",
+    "navigation_release_distance",
     "navigation_step",
     "navigation_truth",
 ]
@@ -59,7 +61,6 @@ def navigation_init(nav, x0):
     sensor_init(nav.sensors, nav.sensors_state, x0)
     estimator_start(nav.estimator, nav.estimator_state, st.x0_hat)
     for i in range(12):
-        st.x_prev[i] = x0[i]
         st.x_hat[i] = st.x0_hat[i]
     for i in range(6):
         st.nu_dot[i] = 0.0
@@ -68,16 +69,11 @@ def navigation_init(nav, x0):
 
 
 @kernel(inline="always")
-def navigation_step(nav, k, t, dt, x):
+def navigation_step(nav, t, dt, x):
     """The sensors sample the truth x at t, the estimator updates: x_hat at t."""
     st = nav.state
-    if k > 0:
-        for i in range(6):
-            st.nu_dot[i] = (x[6 + i] - st.x_prev[6 + i]) / dt
     sensor_step(nav.sensors, nav.sensors_state, nav.rng, t, x, st.nu_dot, nav.meas)
     estimator_update(nav.estimator, nav.estimator_state, nav.meas, t, dt, st.x_hat)
-    for i in range(12):
-        st.x_prev[i] = x[i]
 
 
 @kernel(inline="always")
@@ -88,6 +84,13 @@ def navigation_truth(nav, x, waypoints, active):
         d = np.sqrt((x[0] - waypoints[a, 0]) ** 2 + (x[1] - waypoints[a, 1]) ** 2 + (x[2] - waypoints[a, 2]) ** 2)
         if d < nav.true_closest[a]:
             nav.true_closest[a] = d
+
+
+@kernel(inline="always")
+def navigation_release_distance(nav, x, waypoints, active):
+    """The true distance to the waypoint just released (the one before the active one)."""
+    a = max(active[0] - 1, 0)
+    return np.sqrt((x[0] - waypoints[a, 0]) ** 2 + (x[1] - waypoints[a, 1]) ** 2 + (x[2] - waypoints[a, 2]) ** 2)
 
 
 @kernel(inline="always")

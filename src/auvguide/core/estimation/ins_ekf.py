@@ -19,8 +19,9 @@ constant bias b_psi and the gyros' scale-factor errors s_g. Error state (19):
 dx = [dp, dv, dtheta, db_a, db_g, db_psi, ds_g] with p = p_hat + dp, v = v_hat + dv,
 R = R_hat Exp(dtheta) (attitude error in {b}), b = b_hat + db, s_g = s_g_hat + ds_g.
 
-Each step: (1) the mechanisation over [t - dt, t] with the mean of the IMU outputs at
-t - dt and t (bias corrected), integrated exactly for that constant rate and specific force;
+Each step: (1) the mechanisation over [t - dt, t] with the IMU output at t (bias corrected:
+the IMU's means over that step, ``core/sensors/imu.py``), integrated exactly for that constant
+rate and specific force;
 the covariance P+ = Phi P Phi^T + Q_d at the steps with an aid, and at least every
 covariance_every steps (the error dynamics summed in between); (2) the aiding measurements of this step as sequential
 scalar updates (depth, heading, DVL, GNSS, then the USBL fix at its time of validity);
@@ -90,7 +91,6 @@ FilterState = np.dtype(
         ("m3", "f8", (3, 3)),
         ("e3", "f8", (3, 3)),
         ("gyro_prev", "f8", (3,)),
-        ("accel_prev", "f8", (3,)),
         ("has_imu", "?"),
         ("psi", "f8"),
         ("correction", "f8", (3,)),
@@ -660,18 +660,17 @@ def estimator_step(f, fstate, meas, t, dt, x_hat):
             propagate(
                 f,
                 fstate,
-                (0.5 * (g[0] + fstate.gyro_prev[0]) - fstate.bg[0]) * (1.0 - fstate.sg[0]),
-                (0.5 * (g[1] + fstate.gyro_prev[1]) - fstate.bg[1]) * (1.0 - fstate.sg[1]),
-                (0.5 * (g[2] + fstate.gyro_prev[2]) - fstate.bg[2]) * (1.0 - fstate.sg[2]),
-                0.5 * (a[0] + fstate.accel_prev[0]) - fstate.ba[0],
-                0.5 * (a[1] + fstate.accel_prev[1]) - fstate.ba[1],
-                0.5 * (a[2] + fstate.accel_prev[2]) - fstate.ba[2],
+                (g[0] - fstate.bg[0]) * (1.0 - fstate.sg[0]),
+                (g[1] - fstate.bg[1]) * (1.0 - fstate.sg[1]),
+                (g[2] - fstate.bg[2]) * (1.0 - fstate.sg[2]),
+                a[0] - fstate.ba[0],
+                a[1] - fstate.ba[1],
+                a[2] - fstate.ba[2],
                 dt,
             )
             fstate.covariance_steps += 1
         for i in range(3):
             fstate.gyro_prev[i] = g[i]
-            fstate.accel_prev[i] = a[i]
         fstate.has_imu = True
     fstate.covariance_fresh = False
     if _any_aid(f, meas) or fstate.covariance_steps >= f.covariance_every:

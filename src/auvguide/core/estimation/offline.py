@@ -6,34 +6,18 @@ The error state of the truth against the estimate, in the filter's convention,
     e = [p - p_hat, R nu_1 - v_hat, Log(R_hat^T R), b_a + s_a f_b - b_a_hat, b_g - b_g_hat,
          b_psi - b_psi_hat, s_g - s_g_hat]
 
-(b_a: the accelerometers' effective bias of the step's output, b_a + s_a f_b, as the filter
-models it; b_g the gyros' bias; b_psi the heading sensor's; s_g the gyros' scale-factor
-errors), and its normalised estimation error squared NEES = e_S^T P_SS^-1 e_S
-over the blocks S = position, velocity, attitude (3 each) and all 19 states.
+(b_a: the accelerometers' effective bias of the step's output, b_a + s_a f_b with f_b the true
+specific force of that output, as the filter models it; b_g the gyros' bias; b_psi the heading
+sensor's; s_g the gyros' scale-factor errors), and its normalised estimation error squared
+NEES = e_S^T P_SS^-1 e_S over the blocks S = position, velocity, attitude (3 each) and all 19 states.
 """
 
 import numpy as np
 
 from ..jit import kernel
-from ..sensors.imu import specific_force
+from ..sensors.imu import log_rotation_of
 from ..sensors.suite import sensors_step
 from .ins_ekf import BA, BG, BH, SG, TH, N, P, V, estimator_step
-
-
-@kernel(inline="always")
-def log_rotation_of(rot_hat, rot, m3, out):
-    """out = Log(rot_hat^T rot) (3, the rotation vector)."""
-    for i in range(3):
-        for j in range(3):
-            m3[i, j] = rot_hat[0, i] * rot[0, j] + rot_hat[1, i] * rot[1, j] + rot_hat[2, i] * rot[2, j]
-    s0 = 0.5 * (m3[2, 1] - m3[1, 2])
-    s1 = 0.5 * (m3[0, 2] - m3[2, 0])
-    s2 = 0.5 * (m3[1, 0] - m3[0, 1])
-    sin_a = np.sqrt(s0 * s0 + s1 * s1 + s2 * s2)
-    cos_a = 0.5 * (m3[0, 0] + m3[1, 1] + m3[2, 2] - 1.0)
-    angle = np.arctan2(sin_a, cos_a)
-    scale = angle / sin_a if sin_a > 1e-12 else 1.0 + angle * angle / 6.0
-    out[0], out[1], out[2] = scale * s0, scale * s1, scale * s2
 
 
 @kernel(inline="always")
@@ -110,9 +94,8 @@ def run_navigation(
         rot[1, 0], rot[1, 1], rot[1, 2] = sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf
         rot[2, 0], rot[2, 1], rot[2, 2] = -st, ct * sf, ct * cf
         e = error[k]
-        f0, f1, f2 = specific_force(xk, nu_dot[k], rot, s.gravity)
         for i in range(3):
-            fi = f0 if i == 0 else (f1 if i == 1 else f2)
+            fi = sstate.imu.specific_force[i]
             e[P + i] = xk[i] - fstate.p[i]
             e[V + i] = rot[i, 0] * xk[6] + rot[i, 1] * xk[7] + rot[i, 2] * xk[8] - fstate.v[i]
             e[BA + i] = sstate.imu.accel_bias[i] + sstate.imu.accel_scale[i] * fi - fstate.ba[i]

@@ -9,14 +9,15 @@ Calling shape:
 s: SuiteSettings (``make_suite``); sstate: SuiteState (``make_suite_state``; the run's IMU
 biases and scale factors, heading bias, the step count that schedules the samples, the USBL
 fixes in flight); rng: the run's numpy Generator; t: time (s) at the start of the step, a
-multiple of s.dt; x: the true state (12) [x, y, z, phi, theta, psi, u, v, w, p, q, r] (NED,
-zyx Euler, FRD); nu_dot (6): the true body acceleration (the plant derivative's last 6
-entries); meas: a Measurements record (``make_measurements``), written: one group per sensor
-(imu, dvl, depth, heading, usbl, gnss), each with its values and ``valid``, true at the steps
-that sensor delivers a sample (usbl also carries the fix's ``time_of_validity``). The IMU is
-valid at every step. ``sensors_init`` readies the state for a run from x0 (the first
-``sensors_step`` draws the run's biases from rng, so that a run is reproducible from its seed);
-x0 is not needed by the current models.
+multiple of s.dt; x: the true state (12) [x, y, z, phi, theta, psi, u, v, w, p, q, r] (NED, zyx
+Euler, FRD); nu_dot (6): the true body acceleration (the plant derivative's last 6 entries),
+read at the first step only (from the second on, the IMU outputs the means over the step from
+the true states at its ends, ``imu.step_means``); meas: a Measurements record
+(``make_measurements``), written: one group per sensor (imu, dvl, depth, heading, usbl, gnss),
+each with its values and ``valid``, true at the steps that sensor delivers a sample (usbl also
+carries the fix's ``time_of_validity``). The IMU is valid at every step. ``sensors_init``
+readies the state for a run from x0 (the first ``sensors_step`` draws the run's biases from
+rng, so that a run is reproducible from its seed); x0 is not needed by the current models.
 
 The step count starts at 0 in ``sensors_init``: sensor i samples at steps k with
 k mod period_i = 0 (its first sample at t = 0).
@@ -29,7 +30,7 @@ from ..jit import kernel
 from .depth import DepthMeasurement, DepthSettings, depth_sample
 from .dvl import DvlMeasurement, DvlSettings, dvl_sample
 from .heading import HeadingMeasurement, HeadingSettings, HeadingState, heading_sample, heading_start
-from .imu import ImuMeasurement, ImuSettings, ImuState, imu_sample, imu_start
+from .imu import ImuMeasurement, ImuSettings, ImuState, imu_sample, imu_start, specific_force, step_means
 from .position_fix import (
     GnssMeasurement,
     GnssSettings,
@@ -66,13 +67,19 @@ SuiteState = np.dtype(
         ("started", "?"),
         ("trig", "f8", (6,)),
         ("rot", "f8", (3, 3)),
+        ("x_prev", "f8", (12,)),
+        ("rot_prev", "f8", (3, 3)),
+        ("m3", "f8", (3, 3)),
+        ("w", "f8", (3,)),
+        ("f", "f8", (3,)),
         ("imu", ImuState),
         ("heading", HeadingState),
         ("usbl", UsblState),
     ]
 )
-"""The step count, whether the run's random constants are drawn, scratch (trig, R), and the
-sensors' states."""
+"""The step count, whether the run's random constants are drawn, scratch (trig, R), the true
+state and rotation of the last step (the IMU's means over the step), scratch (a 3x3, the
+true mean rate and specific force of the step), and the sensors' states."""
 
 Measurements = np.dtype(
     [
@@ -159,7 +166,19 @@ def sensors_step(s, sstate, rng, t, x, nu_dot, meas):
     k = sstate.step
     attitude_trig_into(x, sstate.trig)
     rotation_from_trig(sstate.trig, sstate.rot)
-    imu_sample(s.imu, sstate.imu, rng, x, nu_dot, sstate.rot, s.gravity, s.dt, meas.imu)
+    if k == 0:  # the instantaneous rate and specific force
+        f0, f1, f2 = specific_force(x, nu_dot, sstate.rot, s.gravity)
+        sstate.f[0], sstate.f[1], sstate.f[2] = f0, f1, f2
+        for i in range(3):
+            sstate.w[i] = x[9 + i]
+    else:  # their means over the step that ends here
+        step_means(sstate.x_prev, x, sstate.rot_prev, sstate.rot, s.gravity, s.dt, sstate.m3, sstate.w, sstate.f)
+    imu_sample(s.imu, sstate.imu, rng, sstate.w, sstate.f, s.dt, meas.imu)
+    for i in range(12):
+        sstate.x_prev[i] = x[i]
+    for i in range(3):
+        for j in range(3):
+            sstate.rot_prev[i, j] = sstate.rot[i, j]
     meas.dvl.valid = False
     meas.dvl.lock = False
     if _due(s.dvl.period_steps, k):
