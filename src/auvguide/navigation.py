@@ -319,7 +319,6 @@ def grade_rows(mission, suites, seeds=(0,), simulate_run=None):
                 m = mission.with_changes({"navigation": nav})
             r = simulate_run(m)
             s = r.navigation_summary or {}
-            miss = lambda key: max((v for v in s.get(key, []) if v is not None), default=float("nan"))
             values.append(
                 [
                     s.get("position_error_rms_m", 0.0),
@@ -327,14 +326,18 @@ def grade_rows(mission, suites, seeds=(0,), simulate_run=None):
                     s.get("drift_per_distance", 0.0),
                     s.get("attitude_error_rms_rad", 0.0),
                     r.run_metrics["max_tracking_error_m"],
-                    miss("true_miss_m") if s else float(np.max(r.closest)),
-                    miss("believed_miss_m") if s else float(np.max(r.closest)),
+                    _worst(s, "true_miss_m") if s else float(np.max(r.closest)),
+                    _worst(s, "believed_miss_m") if s else float(np.max(r.closest)),
                     int(np.sum(r.hit)),
                 ]
             )
         mean = np.mean(np.array(values, dtype=float), axis=0)
         rows.append(dict(zip(GRADE_COLUMNS, [suite, *mean[:-1].tolist(), float(mean[-1])])))
     return rows
+
+
+def _worst(summary, key):
+    return max((v for v in summary.get(key, []) if v is not None), default=float("nan"))
 
 
 def grade_table(rows) -> str:

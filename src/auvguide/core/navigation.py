@@ -10,9 +10,9 @@ the truth, compiled without any of this). Per step k (t = k dt), before guidance
     estimator_update(...) -> x_hat_k     (what guidance and control read)
 
 the metrics on the truth (the law's error at the true state at each control sample, the true
-distance to a waypoint at its release), and after guidance, the true distance to the active waypoint, whose least value while that
-waypoint is active is the true miss distance (the waypoint manager judges its acceptance on
-the estimate, as a real vehicle does).
+distance to a waypoint at its release), and after guidance, the true distance to the active
+waypoint, whose least value while that waypoint is active is the true miss distance (the
+waypoint manager judges its acceptance on the estimate, as a real vehicle does).
 """
 
 from collections import namedtuple
@@ -41,7 +41,9 @@ NavigationState = np.dtype(
         ("n_estimator_columns", "i8"),
     ]
 )
-"""The estimate (12), the initial estimate, the body acceleration the sensors are given (0), the law's error at the true state (for the metrics), and how many recorded columns the estimator has (the sensors' follow)."""
+"""The estimate (12), the initial estimate, the body acceleration the sensors are given (0),
+the law's error at the true state (for the metrics), and how many recorded columns the
+estimator has (the sensors' follow)."""
 
 __all__ = [
     "Navigation",
