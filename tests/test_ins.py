@@ -181,7 +181,7 @@ def test_nees_within_the_chi_square_bounds_over_a_monte_carlo():
     """50 seeded runs of 30 s on the manoeuvre with the MEMS suite (DVL, depth, heading, USBL
     with latency), each from an initial error drawn from P0: the average NEES over the runs,
     at each whole second, of the 15 error states that are random here (the suite has no
-    heading bias and no gyro scale error), lies in the chi-square 95 % interval
+    heading bias and no scale-factor errors), lies in the chi-square 95 % interval
     chi2(0.025 / 0.975, 15 x 50) / 50 at (about) 95 % of the instants, and so do the
     position, velocity and attitude blocks (3 states); the time-averaged ANEES is within
     the bounds of all the samples."""
@@ -197,7 +197,7 @@ def test_nees_within_the_chi_square_bounds_over_a_monte_carlo():
     nees = np.array(nees)  # (runs, instants, 4)
     anees = nees.mean(axis=0)
     dims = nav.nees_dof[every][0]
-    np.testing.assert_array_equal(dims, (3, 3, 3, N - 4))  # no heading bias, no gyro scale error here
+    np.testing.assert_array_equal(dims, (3, 3, 3, N - 7))  # no heading bias, no scale errors here
     for block, dim in enumerate(dims):
         lo, hi = chi2.ppf([0.025, 0.975], dim * runs) / runs
         inside = np.mean((anees[:, block] >= lo) & (anees[:, block] <= hi))

@@ -24,9 +24,9 @@ NEES_BLOCKS = (("position", 3), ("velocity", 3), ("attitude", 3), ("all", N))
 class Navigation:
     """The estimate over a trajectory. Arrays are (n, k), SI, NED, radians.
 
-    x_hat: the estimate (n, 12) in the loop's layout; error: the error state (n, 19)
+    x_hat: the estimate (n, 12) in the loop's layout; error: the error state (n, 22)
     [position, velocity (NED), attitude (about {b}), accelerometer bias, gyro bias, heading
-    bias, gyro scale factors]; sigma: sqrt(diag P) (n, 19); nees: (n, 4) over NEES_BLOCKS
+    bias, gyro and accelerometer scale factors]; sigma: sqrt(diag P) (n, 22); nees: (n, 4) over NEES_BLOCKS
     (both NaN at the steps between covariance steps, where P is not current), nees_dof (n, 4)
     its degrees of freedom (the block's states of positive variance; a bias the sensors do
     not have is left out); nis, nis_dof: (n, 5) per aid of AIDS (NaN / 0 where that aid had

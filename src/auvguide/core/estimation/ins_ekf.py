@@ -15,9 +15,13 @@ u, v, w, p, q, r] (psi continuous, unwrapped like the plant's).
 Nominal state: position p and velocity v in {n} (flat-earth NED, a non-rotating frame: earth
 rate, transport rate and the variation of gravity are neglected, as in the plant), the
 rotation R from {b} to {n}, accelerometer and gyro biases b_a, b_g, the heading sensor's
-constant bias b_psi and the gyros' scale-factor errors s_g. Error state (19):
-dx = [dp, dv, dtheta, db_a, db_g, db_psi, ds_g] with p = p_hat + dp, v = v_hat + dv,
-R = R_hat Exp(dtheta) (attitude error in {b}), b = b_hat + db, s_g = s_g_hat + ds_g.
+constant bias b_psi, the gyros' scale-factor errors s_g and the accelerometers' s_a. Error
+state (22): dx = [dp, dv, dtheta, db_a, db_g, db_psi, ds_g, ds_a] with p = p_hat + dp,
+v = v_hat + dv, R = R_hat Exp(dtheta) (attitude error in {b}), b = b_hat + db,
+s = s_hat + ds. (The accelerometers' scale-factor errors are states, not lumped into their
+bias: s_a f_b changes with the attitude and the acceleration far faster than the bias, and a
+filter that took it for a slow bias was over-confident of its attitude, NEES about 10 per
+degree of freedom, with a tactical IMU whose bias is ten times smaller than s_a g.)
 
 Each step: (1) the mechanisation over [t - dt, t] with the IMU output at t (bias corrected:
 the IMU's means over that step, ``core/sensors/imu.py``), integrated exactly for that constant
@@ -33,10 +37,10 @@ import numpy as np
 from ..dynamics.kinematics import wrap_angle
 from ..jit import kernel
 
-N = 19  # error states
+N = 22  # error states
 HISTORY = 1024  # past position estimates kept for latent fixes (loop steps)
-P, V, TH, BA, BG, BH, SG = 0, 3, 6, 9, 12, 15, 16  # offsets of the error-state blocks (BH: the heading
-#                                                    bias, SG: the gyros' scale-factor errors)
+P, V, TH, BA, BG, BH, SG, SA = 0, 3, 6, 9, 12, 15, 16, 19  # offsets of the error-state blocks (BH: the
+#                                       heading bias, SG, SA: the gyros' and accelerometers' scale-factor errors)
 AIDS = ("depth", "heading", "dvl", "gnss", "usbl")  # order of the NIS entries
 DEPTH, HEADING, DVL, GNSS, USBL = range(5)
 
@@ -55,6 +59,7 @@ FilterSettings = np.dtype(
         ("heading_noise", "f8"),
         ("heading_bias_sigma", "f8"),
         ("gyro_scale_sigma", "f8"),
+        ("accel_scale_sigma", "f8"),
         ("usbl_transceiver", "f8", (3,)),
         ("usbl_range_fraction", "f8"),
         ("usbl_noise_floor", "f8"),
@@ -82,6 +87,7 @@ FilterState = np.dtype(
         ("bg", "f8", (3,)),
         ("bh", "f8"),
         ("sg", "f8", (3,)),
+        ("sa", "f8", (3,)),
         ("P", "f8", (N, N)),
         ("phi", "f8", (N, N)),
         ("work", "f8", (N, N)),
@@ -108,7 +114,7 @@ FilterState = np.dtype(
         ("covariance_fresh", "?"),
     ]
 )
-"""Nominal state (p, v in {n}; R; IMU biases; heading bias; gyro scale factors), covariance P,
+"""Nominal state (p, v in {n}; R; IMU biases; heading bias; gyro and accelerometer scale factors), covariance P,
 scratch (Phi, Phi P, dx, a measurement row h and P h^T, 3x3 matrices, the columns where each row of
 Phi can be non-zero), the sum A of F h and the time and steps since the covariance last stepped,
 whether P is current at this step, the previous IMU output, the output yaw (continuous), the sum of
@@ -143,10 +149,9 @@ def make_filter(suite, p0_sigma, v0_sigma, att0_sigma, usbl_gate=16.27, use=(Tru
     Notes
     -----
     The heading sensor's bias is a state (a random constant of std heading.bias_sigma: not
-    observable from the heading alone, so its variance bounds the yaw's). The accelerometers'
-    scale-factor error on gravity acts as a bias: the filter's accelerometer bias std is
-    sqrt(sigma_b^2 + (sigma_s g)^2). The gyros' scale-factor errors are states (random
-    constants). The depth offset is not modelled.
+    observable from the heading alone, so its variance bounds the yaw's). The gyros' and the
+    accelerometers' scale-factor errors are states (random constants). The depth offset is not
+    modelled.
     """
     for name, values in (("p0_sigma", p0_sigma), ("v0_sigma", v0_sigma), ("att0_sigma", att0_sigma)):
         if np.shape(values) != (3,) or not np.all(np.asarray(values, float) >= 0.0):
@@ -161,7 +166,8 @@ def make_filter(suite, p0_sigma, v0_sigma, att0_sigma, usbl_gate=16.27, use=(Tru
     rec.gravity = suite.gravity
     for name in ("gyro_noise_density", "gyro_bias_sigma", "gyro_bias_tau", "accel_noise_density", "accel_bias_tau"):
         rec[name] = imu[name]
-    rec.accel_bias_sigma = np.hypot(imu.accel_bias_sigma, imu.accel_scale_sigma * suite.gravity)
+    rec.accel_bias_sigma = imu.accel_bias_sigma
+    rec.accel_scale_sigma = imu.accel_scale_sigma
     rec.dvl_noise_fraction, rec.dvl_noise_floor = suite.dvl.noise_fraction, suite.dvl.noise_floor
     rec.depth_noise = suite.depth.noise_fraction * suite.depth.full_scale
     rec.heading_noise, rec.heading_bias_sigma = suite.heading.noise, suite.heading.bias_sigma
@@ -257,7 +263,8 @@ def _add_column(fstate, i, j):
 @kernel(inline="always")
 def _phi_pattern(fstate):
     """The columns where row i of Phi may be non-zero (``propagate``): p: p_i, v_i, th, b_a;
-    v: v_i, th, b_a, b_g, s_g; th: th, b_g, s_g; b_a: b_a,i; b_g: b_g,i; b_psi: b_psi; s_g: s_g,i."""
+    v: v_i, th, b_a, b_g, s_g, s_a; th: th, b_g, s_g; b_a: b_a,i; b_g: b_g,i; b_psi: b_psi;
+    s_g: s_g,i; s_a: s_a,i (p also s_a, through A^2)."""
     for i in range(N):
         fstate.phi_count[i] = 0
     for i in range(3):
@@ -274,11 +281,14 @@ def _phi_pattern(fstate):
             _add_column(fstate, TH + i, BG + j)
             _add_column(fstate, TH + i, SG + j)
             _add_column(fstate, V + i, SG + j)
+            _add_column(fstate, V + i, SA + j)
+            _add_column(fstate, P + i, SA + j)
         _add_column(fstate, BA + i, BA + i)
         _add_column(fstate, BG + i, BG + i)
     _add_column(fstate, BH, BH)
     for i in range(3):
         _add_column(fstate, SG + i, SG + i)
+        _add_column(fstate, SA + i, SA + i)
 
 
 @kernel()
@@ -311,6 +321,8 @@ def estimator_init(f, fstate, x0_hat):
     for i in range(3):
         fstate.P[SG + i, SG + i] = f.gyro_scale_sigma**2
         fstate.sg[i] = 0.0
+        fstate.P[SA + i, SA + i] = f.accel_scale_sigma**2
+        fstate.sa[i] = 0.0
     _phi_pattern(fstate)
     fstate.covariance_time = 0.0
     fstate.covariance_steps = 0
@@ -352,7 +364,7 @@ def propagate(f, fstate, w0, w1, w2, a0, a1, a2, h):
     (Fossen 2021, ch. 14; MSS ins_mekf.m):
 
         F_pv = I, F_v,th = -R S(a), F_v,ba = -R, F_th,th = -S(w), F_th,bg = -I,
-        F_th,sg = -diag(w), F_b = -I / tau.
+        F_th,sg = -diag(w), F_v,sa = -R diag(a), F_b = -I / tau.
     """
     rot, e3, m3, rates = fstate.rot, fstate.e3, fstate.m3, fstate.rates
     theta = np.sqrt(w0 * w0 + w1 * w1 + w2 * w2) * h
@@ -370,6 +382,9 @@ def propagate(f, fstate, w0, w1, w2, a0, a1, a2, h):
         rates[V + i, TH + 2] -= h * (rot[i, 0] * a1 - rot[i, 1] * a0)
         for j in range(3):
             rates[V + i, BA + j] -= h * rot[i, j]
+        rates[V + i, SA + 0] -= h * rot[i, 0] * a0
+        rates[V + i, SA + 1] -= h * rot[i, 1] * a1
+        rates[V + i, SA + 2] -= h * rot[i, 2] * a2
     rates[TH + 0, TH + 1] += wh2
     rates[TH + 0, TH + 2] -= wh1
     rates[TH + 1, TH + 0] -= wh2
@@ -633,6 +648,7 @@ def _inject(fstate):
     fstate.bh += dx[BH]
     for i in range(3):
         fstate.sg[i] += dx[SG + i]
+        fstate.sa[i] += dx[SA + i]
     right_multiply_exp(fstate.rot, dx[TH], dx[TH + 1], dx[TH + 2], fstate.e3, fstate.m3)
     for i in range(N):
         dx[i] = 0.0
@@ -663,9 +679,9 @@ def estimator_step(f, fstate, meas, t, dt, x_hat):
                 (g[0] - fstate.bg[0]) * (1.0 - fstate.sg[0]),
                 (g[1] - fstate.bg[1]) * (1.0 - fstate.sg[1]),
                 (g[2] - fstate.bg[2]) * (1.0 - fstate.sg[2]),
-                a[0] - fstate.ba[0],
-                a[1] - fstate.ba[1],
-                a[2] - fstate.ba[2],
+                (a[0] - fstate.ba[0]) * (1.0 - fstate.sa[0]),
+                (a[1] - fstate.ba[1]) * (1.0 - fstate.sa[1]),
+                (a[2] - fstate.ba[2]) * (1.0 - fstate.sa[2]),
                 dt,
             )
             fstate.covariance_steps += 1

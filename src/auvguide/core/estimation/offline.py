@@ -3,13 +3,13 @@ consistency per step (docs/model.md §10.7).
 
 The error state of the truth against the estimate, in the filter's convention,
 
-    e = [p - p_hat, R nu_1 - v_hat, Log(R_hat^T R), b_a + s_a f_b - b_a_hat, b_g - b_g_hat,
-         b_psi - b_psi_hat, s_g - s_g_hat]
+    e = [p - p_hat, R nu_1 - v_hat, Log(R_hat^T R), b_a - b_a_hat, b_g - b_g_hat,
+         b_psi - b_psi_hat, s_g - s_g_hat, s_a - s_a_hat]
 
-(b_a: the accelerometers' effective bias of the step's output, b_a + s_a f_b with f_b the true
-specific force of that output, as the filter models it; b_g the gyros' bias; b_psi the heading
-sensor's; s_g the gyros' scale-factor errors), and its normalised estimation error squared
-NEES = e_S^T P_SS^-1 e_S over the blocks S = position, velocity, attitude (3 each) and all 19 states.
+(b_a, b_g: the accelerometers' and gyros' biases; b_psi the heading sensor's; s_g, s_a the
+gyros' and accelerometers' scale-factor errors), and its normalised estimation error squared
+NEES = e_S^T P_SS^-1 e_S over the blocks S = position, velocity, attitude (3 each) and all 22
+states.
 """
 
 import numpy as np
@@ -17,7 +17,7 @@ import numpy as np
 from ..jit import kernel
 from ..sensors.imu import log_rotation_of
 from ..sensors.suite import sensors_step
-from .ins_ekf import BA, BG, BH, SG, TH, N, P, V, estimator_step
+from .ins_ekf import BA, BG, BH, SA, SG, TH, N, P, V, estimator_step
 
 
 @kernel(inline="always")
@@ -77,11 +77,11 @@ def run_navigation(
     valid,
 ):
     """sensors_step and estimator_step at every sample k of (t, x, nu_dot), recording x_hat (n, 12),
-    the error state (n, 19), the filter's std sqrt(diag P) (n, 19), NEES (n, 4: position, velocity,
+    the error state (n, 22), the filter's std sqrt(diag P) (n, 22), NEES (n, 4: position, velocity,
     attitude, all; sigma and NEES NaN at the steps where P is not current, between covariance steps)
     with its degrees of freedom (n, 4: the states of positive variance), the aids' NIS and degrees
     of freedom (n, 5; 0: no update) and which sensors delivered (n, 6: imu, dvl, depth, heading,
-    usbl, gnss). rot, m3 (3, 3), chol (19, 19), y (19), index (19, int) are scratch."""
+    usbl, gnss). rot, m3 (3, 3), chol (22, 22), y (22), index (22, int) are scratch."""
     dt = s.dt
     for k in range(t.shape[0]):
         xk = x[k]
@@ -95,14 +95,14 @@ def run_navigation(
         rot[2, 0], rot[2, 1], rot[2, 2] = -st, ct * sf, ct * cf
         e = error[k]
         for i in range(3):
-            fi = sstate.imu.specific_force[i]
             e[P + i] = xk[i] - fstate.p[i]
             e[V + i] = rot[i, 0] * xk[6] + rot[i, 1] * xk[7] + rot[i, 2] * xk[8] - fstate.v[i]
-            e[BA + i] = sstate.imu.accel_bias[i] + sstate.imu.accel_scale[i] * fi - fstate.ba[i]
+            e[BA + i] = sstate.imu.accel_bias[i] - fstate.ba[i]
             e[BG + i] = sstate.imu.gyro_bias[i] - fstate.bg[i]
         e[BH] = sstate.heading.bias - fstate.bh
         for i in range(3):
             e[SG + i] = sstate.imu.gyro_scale[i] - fstate.sg[i]
+            e[SA + i] = sstate.imu.accel_scale[i] - fstate.sa[i]
         log_rotation_of(fstate.rot, rot, m3, e[TH : TH + 3])
         fresh = fstate.covariance_fresh
         for i in range(N):

@@ -60,11 +60,9 @@ ImuState = np.dtype(
         ("accel_bias", "f8", (3,)),
         ("gyro_scale", "f8", (3,)),
         ("accel_scale", "f8", (3,)),
-        ("specific_force", "f8", (3,)),
     ]
 )
-"""The run's biases (rad/s, m/s^2) and scale-factor errors (-), drawn at the first sample, and
-the true specific force of the last output (m/s^2, {b}; for the record of the error)."""
+"""The run's biases (rad/s, m/s^2) and scale-factor errors (-), drawn at the first sample."""
 
 ImuMeasurement = np.dtype([("gyro", "f8", (3,)), ("accel", "f8", (3,)), ("valid", "?")])
 """Measured angular rate (rad/s) and specific force (m/s^2) in {b}, valid at every step."""
@@ -220,7 +218,6 @@ def imu_sample(s, st, rng, w, f, dt, out):
     sg = s.gyro_noise_density / np.sqrt(dt)
     sa = s.accel_noise_density / np.sqrt(dt)
     for i in range(3):
-        st.specific_force[i] = f[i]
         out.gyro[i] = (1.0 + st.gyro_scale[i]) * w[i] + st.gyro_bias[i] + sg * rng.standard_normal()
         out.accel[i] = (1.0 + st.accel_scale[i]) * f[i] + st.accel_bias[i] + sa * rng.standard_normal()
     out.valid = True
