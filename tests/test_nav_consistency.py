@@ -8,7 +8,6 @@ import dataclasses
 import numpy as np
 import pytest
 from scipy.stats import chi2
-from test_ins import perturbed_start
 
 from auvguide.core.estimation.ins_ekf import make_filter
 from auvguide.core.records import replace_record
@@ -16,6 +15,7 @@ from auvguide.missions.loader import load_mission
 from auvguide.navigation import navigate_result
 from auvguide.sensors import build_suite
 from auvguide.sim import simulate
+from test_ins import perturbed_start
 
 P0 = np.array([0.5, 0.5, 0.5])  # m
 V0 = np.array([0.05, 0.05, 0.05])  # m/s
