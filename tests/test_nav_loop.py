@@ -16,6 +16,7 @@ from auvguide.core.estimation import ESTIMATORS
 from auvguide.core.sensors import SENSOR_MODELS
 from auvguide.errors import InputError
 from auvguide.missions import Mission
+from auvguide.navigation import grade_rows, grade_table
 from auvguide.results import load_result
 from auvguide.sensors.setup import X_HAT_COLUMNS, builtin_suites, load_suite
 from auvguide.sim import simulate
@@ -195,3 +196,13 @@ def test_a_rate_that_does_not_fit_the_step_exits_2(tmp_path):
     res = CliRunner().invoke(app, ["run", str(path), "--no-figures", "--out", str(tmp_path / "out")])
     assert res.exit_code == 2
     assert "rate" in res.output and not (tmp_path / "out").exists()
+
+
+def test_grade_rows_compare_the_truth_and_a_grade():
+    m = short_nav()
+    rows = grade_rows(m, ["truth", "rov-mems"], seeds=(1,))
+    assert [r["suite"] for r in rows] == ["truth", "rov-mems"]
+    truth, mems = rows
+    assert truth["position_error_rms_m"] == 0.0 and mems["position_error_rms_m"] > 0.0
+    assert mems["max_true_miss_m"] != mems["max_believed_miss_m"]
+    assert "| rov-mems |" in grade_table(rows)

@@ -10,7 +10,6 @@ standard deviations, NEES and NIS per step, and the summary metrics.
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.stats import chi2
 
 from .core.estimation.ins_ekf import AIDS, N, estimator_init, make_filter_state
 from .core.estimation.offline import run_navigation
@@ -190,6 +189,8 @@ def navigation_metrics(nav, x):
     95 % interval (expected: 0.95).
     """
     e = nav.error
+    from scipy.stats import chi2  # here: a run on the estimate (sim.py) does not load scipy
+
     out = {}
     for name, lo in (("position", 0), ("velocity", 3), ("attitude", 6)):
         norm = np.linalg.norm(e[:, lo : lo + 3], axis=1)

@@ -69,6 +69,8 @@ KINDS = {
         "noise_floor": ("speed", "not_negative"),
         "min_altitude": ("length", "not_negative"),
         "max_altitude": ("length", "positive"),
+        "water_track_noise_fraction": ("fraction", "not_negative"),
+        "water_track_noise_floor": ("speed", "not_negative"),
     },
     "depth": {
         "rate": ("rate", "positive"),
@@ -95,7 +97,7 @@ KINDS = {
         "surface_depth": ("length", "any"),
     },
 }
-OPTIONAL = {"depth": {"offset"}}
+OPTIONAL = {"depth": {"offset"}, "dvl": {"water_track_noise_fraction", "water_track_noise_floor"}}
 
 
 class SensorFile(BaseModel):
@@ -152,6 +154,10 @@ def _check(path, kind, parameters):
     for name in spec:
         if name not in values and name not in OPTIONAL.get(kind, ()):
             raise InputError(path, f"parameters.{name}", "Field required")
+    water = [name for name in OPTIONAL["dvl"] if name in values] if kind == "dvl" else []
+    if len(water) == 1:
+        other = (OPTIONAL["dvl"] - set(water)).pop()
+        raise InputError(path, f"parameters.{other}", "Field required (water track needs both its noise terms)")
     if kind == "dvl" and not values["max_altitude"] > values["min_altitude"]:
         raise InputError(
             path,
@@ -221,7 +227,17 @@ def _record(preset, dt, transceiver):
             v["accel_scale_factor"],
         )
     if preset.kind == "dvl":
-        return make_dvl(v["rate"], dt, v["noise_fraction"], v["noise_floor"], v["min_altitude"], v["max_altitude"])
+        return make_dvl(
+            v["rate"],
+            dt,
+            v["noise_fraction"],
+            v["noise_floor"],
+            v["min_altitude"],
+            v["max_altitude"],
+            water_track="water_track_noise_fraction" in v,
+            water_noise_fraction=v.get("water_track_noise_fraction", 0.0),
+            water_noise_floor=v.get("water_track_noise_floor", 0.0),
+        )
     if preset.kind == "depth":
         return make_depth(v["rate"], dt, v["full_scale"], v["noise"], v.get("offset", 0.0))
     if preset.kind == "heading":

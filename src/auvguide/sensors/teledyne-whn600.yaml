@@ -29,3 +29,13 @@ parameters:
     unit: m
     source: Teledyne RDI Workhorse Navigator 600 datasheet, maximum altitude
     assumption: true
+  water_track_noise_fraction:
+    value: 0.3
+    unit: "%"
+    source: water-track (velocity through the water, relative to a layer below the transducer) accuracy taken as 1.5 times the bottom track's, not on the datasheet
+    assumption: true
+  water_track_noise_floor:
+    value: 0.2
+    unit: cm/s
+    source: water-track accuracy floor taken as twice the bottom track's, not on the datasheet
+    assumption: true
