@@ -4,8 +4,8 @@ estimate, three sensor seeds each (docs/navigation.md, the table there).
     python examples/navigation_grades.py
 """
 
+from auvguide.compare.grades import grade_rows, grade_table
 from auvguide.missions import Mission
-from auvguide.navigation import grade_rows, grade_table
 
 MISSIONS = {
     "bluerov2-inspection-nav": ("truth", "rov-mems", "rov-tactical"),

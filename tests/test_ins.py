@@ -197,7 +197,7 @@ def test_nees_within_the_chi_square_bounds_over_a_monte_carlo():
     nees = np.array(nees)  # (runs, instants, 4)
     anees = nees.mean(axis=0)
     dims = nav.nees_dof[every][0]
-    np.testing.assert_array_equal(dims, (3, 3, 3, N - 7))  # no heading bias, no scale errors here
+    np.testing.assert_array_equal(dims, (3, 3, 3, N - 10))  # no heading bias, scale errors, current here
     for block, dim in enumerate(dims):
         lo, hi = chi2.ppf([0.025, 0.975], dim * runs) / runs
         inside = np.mean((anees[:, block] >= lo) & (anees[:, block] <= hi))

@@ -12,11 +12,11 @@ import yaml
 from typer.testing import CliRunner
 
 from auvguide.cli import app
+from auvguide.compare.grades import grade_rows, grade_table
 from auvguide.core.estimation import ESTIMATORS
 from auvguide.core.sensors import SENSOR_MODELS
 from auvguide.errors import InputError
 from auvguide.missions import Mission
-from auvguide.navigation import grade_rows, grade_table
 from auvguide.results import load_result
 from auvguide.sensors.setup import X_HAT_COLUMNS, builtin_suites, load_suite
 from auvguide.sim import simulate

@@ -6,20 +6,20 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_ins import P0, V0, A0, helix
-from test_sensors import quiet_suite, run_stage
 
+from auvguide.core.dynamics.kinematics import rotation_matrix
 from auvguide.core.estimation.ins_ekf import make_filter
 from auvguide.core.sensors.depth import make_depth
 from auvguide.core.sensors.dvl import make_dvl
 from auvguide.core.sensors.heading import make_heading
 from auvguide.core.sensors.imu import make_imu
 from auvguide.core.sensors.position_fix import make_gnss, make_usbl
-from auvguide.core.dynamics.kinematics import rotation_matrix
 from auvguide.core.sensors.suite import make_measurements, make_suite, make_suite_state, sensors_init, sensors_step
 from auvguide.errors import InputError
 from auvguide.navigation import navigate
 from auvguide.sensors import load_sensor
+from test_ins import A0, P0, V0, helix
+from test_sensors import quiet_suite, run_stage
 
 
 def water_dvl(dt, water=True, k=0.002, floor=0.001):

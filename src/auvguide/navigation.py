@@ -28,7 +28,7 @@ class Navigation:
     bias, gyro and accelerometer scale factors]; sigma: sqrt(diag P) (n, 22); nees: (n, 4) over NEES_BLOCKS
     (both NaN at the steps between covariance steps, where P is not current), nees_dof (n, 4)
     its degrees of freedom (the block's states of positive variance; a bias the sensors do
-    not have is left out); nis, nis_dof: (n, 5) per aid of AIDS (NaN / 0 where that aid had
+    not have is left out); nis, nis_dof: (n, 6) per aid of AIDS (NaN / 0 where that aid had
     no update); valid: (n, 6) which sensors of SENSORS
     delivered; metrics: the summary (``navigation_metrics``)."""
 
@@ -58,7 +58,7 @@ def body_acceleration(t, x):
     return np.gradient(np.asarray(x, float)[:, 6:12], np.asarray(t, float), axis=0, edge_order=2)
 
 
-def navigate(t, x, suite, filt, seed=0, nu_dot=None, x0_hat=None):
+def navigate(t, x, suite, filt, seed=0, nu_dot=None, x0_hat=None, current=None):
     """Run the sensors and the filter over a true trajectory.
 
     Parameters
@@ -77,6 +77,8 @@ def navigate(t, x, suite, filt, seed=0, nu_dot=None, x0_hat=None):
         True body accelerations (n, 6); by default ``body_acceleration(t, x)``.
     x0_hat : numpy.ndarray, optional
         Initial estimate (12); by default the true x[0].
+    current : sequence of 3 float, optional
+        A constant water current (m/s, NED) the DVL's water track sees (default: none).
 
     Returns
     -------
@@ -100,10 +102,12 @@ def navigate(t, x, suite, filt, seed=0, nu_dot=None, x0_hat=None):
     x0_hat = x[0].copy() if x0_hat is None else np.asarray(x0_hat, dtype=float)
     sstate, fstate, meas = make_suite_state(), make_filter_state(), make_measurements()
     sensors_init(suite, sstate, x[0])
+    if current is not None:
+        sstate.current = current
     estimator_init(filt, fstate, x0_hat)
     x_hat, error, sigma = np.empty((n, 12)), np.empty((n, N)), np.empty((n, N))
-    nees, nis, nees_dof = np.empty((n, 4)), np.empty((n, 5)), np.zeros((n, 4), dtype=np.int64)
-    nis_dof, valid = np.zeros((n, 5), dtype=np.int64), np.zeros((n, 6), dtype=np.bool_)
+    nees, nis, nees_dof = np.empty((n, 4)), np.empty((n, 6)), np.zeros((n, 4), dtype=np.int64)
+    nis_dof, valid = np.zeros((n, 6), dtype=np.int64), np.zeros((n, 6), dtype=np.bool_)
     run_navigation(
         suite,
         sstate,
@@ -268,82 +272,3 @@ def navigation_fields(mission, rec, n, navigation, closest):
     if n > 0 and table.shape[1] == len(columns):
         summary = loop_navigation_summary(rec.t[:n], rec.x[:n], table[:, :12], navigation.true_closest, closest)
     return {"navigation": table, "navigation_columns": list(columns), "navigation_summary": summary}
-
-
-GRADE_COLUMNS = (
-    "suite",
-    "position_error_rms_m",
-    "position_error_max_m",
-    "drift_per_distance",
-    "attitude_error_rms_rad",
-    "max_tracking_error_m",
-    "max_true_miss_m",
-    "max_believed_miss_m",
-    "waypoints_hit",
-)
-
-
-def grade_rows(mission, suites, seeds=(0,), simulate_run=None):
-    """Each sensor suite on one mission: navigation error and tracking error, by suite.
-
-    Parameters
-    ----------
-    mission : Mission
-        A mission (its ``navigation`` section is replaced: mode estimate, the suite, the seed).
-    suites : sequence of str
-        Sensor-suite presets (``sensors/suites/``), or "truth" for the loop on the true state.
-    seeds : sequence of int
-        Sensor-noise seeds; each figure is the mean over them.
-    simulate_run : callable, optional
-        ``simulate_run(mission) -> Result`` (default: ``sim.simulate`` without notices).
-
-    Returns
-    -------
-    list of dict
-        One row per suite with the keys of GRADE_COLUMNS (max_tracking_error_m: the law's
-        error at the true state; the misses: the worst true and believed closest approach over
-        the waypoints, m; waypoints_hit: as judged on the estimate).
-    """
-    if simulate_run is None:
-        from .sim import simulate
-
-        simulate_run = lambda m: simulate(m, notice=None)
-    rows = []
-    for suite in suites:
-        values = []
-        for seed in seeds:
-            if suite == "truth":
-                m = mission.with_changes({"navigation": None})
-            else:
-                nav = dict(mission.spec.navigation.model_dump()) if mission.spec.navigation else {}
-                nav.update(mode="estimate", suite=suite, seed=int(seed))
-                m = mission.with_changes({"navigation": nav})
-            r = simulate_run(m)
-            s = r.navigation_summary or {}
-            values.append(
-                [
-                    s.get("position_error_rms_m", 0.0),
-                    s.get("position_error_max_m", 0.0),
-                    s.get("drift_per_distance", 0.0),
-                    s.get("attitude_error_rms_rad", 0.0),
-                    r.run_metrics["max_tracking_error_m"],
-                    _worst(s, "true_miss_m") if s else float(np.max(r.closest)),
-                    _worst(s, "believed_miss_m") if s else float(np.max(r.closest)),
-                    int(np.sum(r.hit)),
-                ]
-            )
-        mean = np.mean(np.array(values, dtype=float), axis=0)
-        rows.append(dict(zip(GRADE_COLUMNS, [suite, *mean[:-1].tolist(), float(mean[-1])])))
-    return rows
-
-
-def _worst(summary, key):
-    return max((v for v in summary.get(key, []) if v is not None), default=float("nan"))
-
-
-def grade_table(rows) -> str:
-    """The rows of ``grade_rows`` as a Markdown table."""
-    head = "| " + " | ".join(GRADE_COLUMNS) + " |"
-    rule = "|" + "---|" * len(GRADE_COLUMNS)
-    body = ["| " + " | ".join(str(r[c]) if c == "suite" else f"{r[c]:.4g}" for c in GRADE_COLUMNS) + " |" for r in rows]
-    return "\n".join([head, rule, *body])

@@ -155,7 +155,7 @@ def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaterni
     while True:
         t = k * dt
         if navigation is not None:
-            navigation_step(navigation, t, dt, x)
+            navigation_step(navigation, t, dt, x, v_c)
         released = guidance_waypoints(s.guidance, gstate, waypoints, xg, t, dt, ws, active, out.hit_time, out.closest)
         if released >= 0.0:
             if navigation is not None:  # the metric on the truth: the true distance at the release

@@ -71,10 +71,10 @@ def navigation_init(nav, x0):
 
 
 @kernel(inline="always")
-def navigation_step(nav, t, dt, x):
-    """The sensors sample the truth x at t, the estimator updates: x_hat at t."""
+def navigation_step(nav, t, dt, x, v_c):
+    """The sensors sample the truth x (and the current v_c) at t, the estimator updates: x_hat at t."""
     st = nav.state
-    sensor_step(nav.sensors, nav.sensors_state, nav.rng, t, x, st.nu_dot, nav.meas)
+    sensor_step(nav.sensors, nav.sensors_state, nav.rng, t, x, st.nu_dot, v_c, nav.meas)
     estimator_update(nav.estimator, nav.estimator_state, nav.meas, t, dt, st.x_hat)
 
 

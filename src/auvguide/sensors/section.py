@@ -28,13 +28,16 @@ class SensorChoice(Strict):
 
 class FilterSection(Strict):
     """The estimator's settings: its initial standard deviations, the USBL outlier gate (a NIS
-    threshold; 0: none), the longest time between covariance steps, and the aids it uses."""
+    threshold; 0: none), the longest time between covariance steps, the water current's initial
+    std and random walk (estimated with a water-tracking DVL only), and the aids it uses."""
 
     initial_position_sigma_m: tuple[NonNegativeFloat, NonNegativeFloat, NonNegativeFloat] = (0.1, 0.1, 0.1)
     initial_velocity_sigma_m_s: tuple[NonNegativeFloat, NonNegativeFloat, NonNegativeFloat] = (0.02, 0.02, 0.02)
     initial_attitude_sigma_deg: tuple[NonNegativeFloat, NonNegativeFloat, NonNegativeFloat] = (0.5, 0.5, 2.0)
     usbl_gate: NonNegativeFloat = 16.27
     covariance_period_s: PositiveFloat = 0.1
+    current_sigma_m_s: NonNegativeFloat = 0.5  # the water current's initial std (water track only)
+    current_walk_m_s_sqrt_s: NonNegativeFloat = 1e-3  # its random walk
     aids: tuple[Literal[AIDS], ...] = AIDS
 
 

@@ -176,6 +176,8 @@ def build_navigation(spec, path, gravity=GRAVITY) -> Optional[NavigationSetup]:
             usbl_gate=f.usbl_gate,
             use=[aid in f.aids for aid in AIDS],
             covariance_period=f.covariance_period_s,
+            current_sigma=f.current_sigma_m_s,
+            current_walk=f.current_walk_m_s_sqrt_s,
         )
     except ValueError as err:
         raise InputError(path, "navigation.filter", str(err)) from None

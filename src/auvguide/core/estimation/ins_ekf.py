@@ -15,8 +15,9 @@ u, v, w, p, q, r] (psi continuous, unwrapped like the plant's).
 Nominal state: position p and velocity v in {n} (flat-earth NED, a non-rotating frame: earth
 rate, transport rate and the variation of gravity are neglected, as in the plant), the
 rotation R from {b} to {n}, accelerometer and gyro biases b_a, b_g, the heading sensor's
-constant bias b_psi, the gyros' scale-factor errors s_g and the accelerometers' s_a. Error
-state (22): dx = [dp, dv, dtheta, db_a, db_g, db_psi, ds_g, ds_a] with p = p_hat + dp,
+constant bias b_psi, the gyros' scale-factor errors s_g and the accelerometers' s_a, and the
+water current c in {n} (for a DVL's water track). Error state (25):
+dx = [dp, dv, dtheta, db_a, db_g, db_psi, ds_g, ds_a, dc] with p = p_hat + dp, c = c_hat + dc,
 v = v_hat + dv, R = R_hat Exp(dtheta) (attitude error in {b}), b = b_hat + db,
 s = s_hat + ds. (The accelerometers' scale-factor errors are states, not lumped into their
 bias: s_a f_b changes with the attitude and the acceleration far faster than the bias, and a
@@ -37,12 +38,12 @@ import numpy as np
 from ..dynamics.kinematics import wrap_angle
 from ..jit import kernel
 
-N = 22  # error states
+N = 25  # error states
 HISTORY = 1024  # past position estimates kept for latent fixes (loop steps)
-P, V, TH, BA, BG, BH, SG, SA = 0, 3, 6, 9, 12, 15, 16, 19  # offsets of the error-state blocks (BH: the
-#                                       heading bias, SG, SA: the gyros' and accelerometers' scale-factor errors)
-AIDS = ("depth", "heading", "dvl", "gnss", "usbl")  # order of the NIS entries
-DEPTH, HEADING, DVL, GNSS, USBL = range(5)
+P, V, TH, BA, BG, BH, SG, SA, C = 0, 3, 6, 9, 12, 15, 16, 19, 22  # offsets of the error-state blocks (BH:
+#                the heading bias, SG, SA: the gyros' and accelerometers' scale-factor errors, C: the current)
+AIDS = ("depth", "heading", "dvl", "gnss", "usbl", "dvl_water")  # order of the NIS entries
+DEPTH, HEADING, DVL, GNSS, USBL, WATER = range(6)  # (use: the first five; the DVL's covers its water track)
 
 FilterSettings = np.dtype(
     [
@@ -55,6 +56,10 @@ FilterSettings = np.dtype(
         ("accel_bias_tau", "f8"),
         ("dvl_noise_fraction", "f8"),
         ("dvl_noise_floor", "f8"),
+        ("dvl_water_noise_fraction", "f8"),
+        ("dvl_water_noise_floor", "f8"),
+        ("current_sigma", "f8"),
+        ("current_walk", "f8"),
         ("depth_noise", "f8"),
         ("heading_noise", "f8"),
         ("heading_bias_sigma", "f8"),
@@ -88,6 +93,7 @@ FilterState = np.dtype(
         ("bh", "f8"),
         ("sg", "f8", (3,)),
         ("sa", "f8", (3,)),
+        ("c", "f8", (3,)),
         ("P", "f8", (N, N)),
         ("phi", "f8", (N, N)),
         ("work", "f8", (N, N)),
@@ -103,8 +109,8 @@ FilterState = np.dtype(
         ("history", "f8", (HISTORY, 3)),
         ("history_head", "i8"),
         ("history_count", "i8"),
-        ("nis", "f8", (5,)),
-        ("nis_dof", "i8", (5,)),
+        ("nis", "f8", (6,)),
+        ("nis_dof", "i8", (6,)),
         ("rejected", "i8"),
         ("phi_cols", "i8", (N, 16)),
         ("phi_count", "i8", (N,)),
@@ -123,7 +129,17 @@ latent fixes), and this step's NIS per aid (with its degrees of freedom, 0: no u
 fix has none) and the count of gated USBL fixes."""
 
 
-def make_filter(suite, p0_sigma, v0_sigma, att0_sigma, usbl_gate=16.27, use=(True,) * 5, covariance_period=0.1):
+def make_filter(
+    suite,
+    p0_sigma,
+    v0_sigma,
+    att0_sigma,
+    usbl_gate=16.27,
+    use=(True,) * 5,
+    covariance_period=0.1,
+    current_sigma=0.5,
+    current_walk=1e-3,
+):
     """FilterSettings matching a sensor suite (the filter models the datasheet values).
 
     Parameters
@@ -140,6 +156,12 @@ def make_filter(suite, p0_sigma, v0_sigma, att0_sigma, usbl_gate=16.27, use=(Tru
     covariance_period : float
         Longest time (s) between covariance steps (at least one loop step); P steps at every
         step with an aid regardless. The nominal state steps at every IMU output.
+    current_sigma : float
+        Initial std of each component of the water current (m/s), a random walk of
+        current_walk (m/s/sqrt(s)); both are 0 (the current is not estimated) unless the DVL
+        water-tracks.
+    current_walk : float
+        See current_sigma.
 
     Raises
     ------
@@ -169,6 +191,10 @@ def make_filter(suite, p0_sigma, v0_sigma, att0_sigma, usbl_gate=16.27, use=(Tru
     rec.accel_bias_sigma = imu.accel_bias_sigma
     rec.accel_scale_sigma = imu.accel_scale_sigma
     rec.dvl_noise_fraction, rec.dvl_noise_floor = suite.dvl.noise_fraction, suite.dvl.noise_floor
+    rec.dvl_water_noise_fraction = suite.dvl.water_noise_fraction
+    rec.dvl_water_noise_floor = suite.dvl.water_noise_floor
+    water = bool(suite.dvl.water_track) and suite.dvl.period_steps > 0
+    rec.current_sigma, rec.current_walk = (current_sigma, current_walk) if water else (0.0, 0.0)
     rec.depth_noise = suite.depth.noise_fraction * suite.depth.full_scale
     rec.heading_noise, rec.heading_bias_sigma = suite.heading.noise, suite.heading.bias_sigma
     rec.gyro_scale_sigma = imu.gyro_scale_sigma
@@ -289,6 +315,7 @@ def _phi_pattern(fstate):
     for i in range(3):
         _add_column(fstate, SG + i, SG + i)
         _add_column(fstate, SA + i, SA + i)
+        _add_column(fstate, C + i, C + i)
 
 
 @kernel()
@@ -323,6 +350,8 @@ def estimator_init(f, fstate, x0_hat):
         fstate.sg[i] = 0.0
         fstate.P[SA + i, SA + i] = f.accel_scale_sigma**2
         fstate.sa[i] = 0.0
+        fstate.P[C + i, C + i] = f.current_sigma**2
+        fstate.c[i] = 0.0
     _phi_pattern(fstate)
     fstate.covariance_time = 0.0
     fstate.covariance_steps = 0
@@ -465,6 +494,7 @@ def propagate_covariance(f, fstate):
         cov[TH + i, TH + i] += qg * big_t
         cov[BA + i, BA + i] += qba
         cov[BG + i, BG + i] += qbg
+        cov[C + i, C + i] += f.current_walk**2 * big_t
     for i in range(N):
         for m in range(count[i]):
             rates[i, cols[i, m]] = 0.0
@@ -604,6 +634,34 @@ def _updates(f, fstate, meas, t, dt):
             nis += scalar_update(fstate, y[i] - bi, var)
         _record_nis(fstate, DVL, nis, 3)
         applied = True
+    if f.use[DVL] == 1 and meas.dvl.water_valid:
+        # y = R^T (v - c): h_v = R^T, h_c = -R^T, h_th = S(R^T (v - c))
+        v, c = fstate.v, fstate.c
+        d0, d1, d2 = v[0] - c[0], v[1] - c[1], v[2] - c[2]
+        b0 = rot[0, 0] * d0 + rot[1, 0] * d1 + rot[2, 0] * d2
+        b1 = rot[0, 1] * d0 + rot[1, 1] * d1 + rot[2, 1] * d2
+        b2 = rot[0, 2] * d0 + rot[1, 2] * d1 + rot[2, 2] * d2
+        y = meas.dvl.water_velocity
+        speed = np.sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2])
+        var = (f.dvl_water_noise_fraction * speed + f.dvl_water_noise_floor) ** 2
+        nis = 0.0
+        for i in range(3):
+            _clear_row(fstate)
+            for j in range(3):
+                fstate.h[V + j] = rot[j, i]
+                fstate.h[C + j] = -rot[j, i]
+            if i == 0:
+                fstate.h[TH + 1], fstate.h[TH + 2] = -b2, b1
+                bi = b0
+            elif i == 1:
+                fstate.h[TH + 0], fstate.h[TH + 2] = b2, -b0
+                bi = b1
+            else:
+                fstate.h[TH + 0], fstate.h[TH + 1] = -b1, b0
+                bi = b2
+            nis += scalar_update(fstate, y[i] - bi, var)
+        _record_nis(fstate, WATER, nis, 3)
+        applied = True
     if f.use[GNSS] == 1 and meas.gnss.valid:
         z = meas.gnss.position
         nis = _position_updates(fstate, z[0], z[1], 0.0, fstate.p[0], fstate.p[1], 0.0, f.gnss_noise**2, 2, 0.0)
@@ -649,6 +707,7 @@ def _inject(fstate):
     for i in range(3):
         fstate.sg[i] += dx[SG + i]
         fstate.sa[i] += dx[SA + i]
+        fstate.c[i] += dx[C + i]
     right_multiply_exp(fstate.rot, dx[TH], dx[TH + 1], dx[TH + 2], fstate.e3, fstate.m3)
     for i in range(N):
         dx[i] = 0.0
@@ -659,7 +718,7 @@ def _any_aid(f, meas):
     return (
         (f.use[DEPTH] == 1 and meas.depth.valid)
         or (f.use[HEADING] == 1 and meas.heading.valid)
-        or (f.use[DVL] == 1 and meas.dvl.valid)
+        or (f.use[DVL] == 1 and (meas.dvl.valid or meas.dvl.water_valid))
         or (f.use[GNSS] == 1 and meas.gnss.valid)
         or (f.use[USBL] == 1 and meas.usbl.valid)
     )
@@ -668,7 +727,7 @@ def _any_aid(f, meas):
 @kernel()
 def estimator_step(f, fstate, meas, t, dt, x_hat):
     """Propagate to t on the IMU, update with this step's aids, inject, and write x_hat."""
-    for k in range(5):
+    for k in range(6):
         fstate.nis_dof[k] = 0
     if meas.imu.valid:
         g, a = meas.imu.gyro, meas.imu.accel

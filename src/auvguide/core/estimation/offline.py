@@ -4,12 +4,12 @@ consistency per step (docs/model.md §10.7).
 The error state of the truth against the estimate, in the filter's convention,
 
     e = [p - p_hat, R nu_1 - v_hat, Log(R_hat^T R), b_a - b_a_hat, b_g - b_g_hat,
-         b_psi - b_psi_hat, s_g - s_g_hat, s_a - s_a_hat]
+         b_psi - b_psi_hat, s_g - s_g_hat, s_a - s_a_hat, c - c_hat]
 
 (b_a, b_g: the accelerometers' and gyros' biases; b_psi the heading sensor's; s_g, s_a the
-gyros' and accelerometers' scale-factor errors), and its normalised estimation error squared
-NEES = e_S^T P_SS^-1 e_S over the blocks S = position, velocity, attitude (3 each) and all 22
-states.
+gyros' and accelerometers' scale-factor errors; c the current the DVL's water track sees), and
+its normalised estimation error squared NEES = e_S^T P_SS^-1 e_S over the blocks S = position,
+velocity, attitude (3 each) and all 25 states.
 """
 
 import numpy as np
@@ -17,7 +17,7 @@ import numpy as np
 from ..jit import kernel
 from ..sensors.imu import log_rotation_of
 from ..sensors.suite import sensors_step
-from .ins_ekf import BA, BG, BH, SA, SG, TH, N, P, V, estimator_step
+from .ins_ekf import BA, BG, BH, SA, SG, TH, C, N, P, V, estimator_step
 
 
 @kernel(inline="always")
@@ -77,11 +77,11 @@ def run_navigation(
     valid,
 ):
     """sensors_step and estimator_step at every sample k of (t, x, nu_dot), recording x_hat (n, 12),
-    the error state (n, 22), the filter's std sqrt(diag P) (n, 22), NEES (n, 4: position, velocity,
+    the error state (n, 25), the filter's std sqrt(diag P) (n, 25), NEES (n, 4: position, velocity,
     attitude, all; sigma and NEES NaN at the steps where P is not current, between covariance steps)
     with its degrees of freedom (n, 4: the states of positive variance), the aids' NIS and degrees
-    of freedom (n, 5; 0: no update) and which sensors delivered (n, 6: imu, dvl, depth, heading,
-    usbl, gnss). rot, m3 (3, 3), chol (22, 22), y (22), index (22, int) are scratch."""
+    of freedom (n, 6; 0: no update) and which sensors delivered (n, 6: imu, dvl, depth, heading,
+    usbl, gnss). rot, m3 (3, 3), chol (25, 25), y (25), index (25, int) are scratch."""
     dt = s.dt
     for k in range(t.shape[0]):
         xk = x[k]
@@ -103,6 +103,7 @@ def run_navigation(
         for i in range(3):
             e[SG + i] = sstate.imu.gyro_scale[i] - fstate.sg[i]
             e[SA + i] = sstate.imu.accel_scale[i] - fstate.sa[i]
+            e[C + i] = sstate.current[i] - fstate.c[i]
         log_rotation_of(fstate.rot, rot, m3, e[TH : TH + 3])
         fresh = fstate.covariance_fresh
         for i in range(N):
@@ -113,7 +114,7 @@ def run_navigation(
                 nees[k, b], nees_dof[k, b] = nees_of(fstate.P, e, lo, 3 if b < 3 else N, chol, y, index)
             else:
                 nees[k, b], nees_dof[k, b] = np.nan, 0
-        for i in range(5):
+        for i in range(6):
             nis_dof[k, i] = fstate.nis_dof[i]
             nis[k, i] = fstate.nis[i] if fstate.nis_dof[i] > 0 else np.nan
         valid[k, 0] = meas.imu.valid

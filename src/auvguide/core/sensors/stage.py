@@ -3,13 +3,14 @@
 Calling shape:
 
     sensor_init(s, sstate, x0)
-    sensor_step(s, sstate, rng, t, x, nu_dot, meas)
+    sensor_step(s, sstate, rng, t, x, nu_dot, v_c, meas)
     sensor_columns_into(s, meas, row)
 
 s: the sensor model's settings record; sstate: its state (``Entry.make_state``); rng: the
 navigation's own numpy Generator (seeded by ``navigation.seed``, apart from the current's);
 t: time (s) of the step; x: the true state (12); nu_dot (6): the true body acceleration over
-the step that ended at t; meas: the Measurements record the estimator reads; row out: the
+the step that ended at t; v_c (3): the current in {n} over the step (a DVL's water track
+measures the velocity through the water); meas: the Measurements record the estimator reads; row out: the
 model's recorded columns (``Entry.columns``), the last sample of each sensor (held).
 
 Every model is one entry of ``SENSOR_MODELS``, chosen by the type of its settings record when
@@ -36,14 +37,14 @@ def _sensor_init(s, sstate, x0):
     return lambda s, sstate, x0: init(s, sstate, x0)
 
 
-def sensor_step(s, sstate, rng, t, x, nu_dot, meas):
+def sensor_step(s, sstate, rng, t, x, nu_dot, v_c, meas):
     """Sample every sensor due at this step from the true state into meas."""
 
 
 @overload(sensor_step)
-def _sensor_step(s, sstate, rng, t, x, nu_dot, meas):
+def _sensor_step(s, sstate, rng, t, x, nu_dot, v_c, meas):
     step = kernel_of(SENSOR_MODELS, s, "step")
-    return lambda s, sstate, rng, t, x, nu_dot, meas: step(s, sstate, rng, t, x, nu_dot, meas)
+    return lambda s, sstate, rng, t, x, nu_dot, v_c, meas: step(s, sstate, rng, t, x, nu_dot, v_c, meas)
 
 
 def sensor_columns_into(s, meas, row):

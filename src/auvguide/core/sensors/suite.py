@@ -72,6 +72,7 @@ SuiteState = np.dtype(
         ("m3", "f8", (3, 3)),
         ("w", "f8", (3,)),
         ("f", "f8", (3,)),
+        ("current", "f8", (3,)),
         ("imu", ImuState),
         ("heading", HeadingState),
         ("usbl", UsblState),
@@ -79,7 +80,8 @@ SuiteState = np.dtype(
 )
 """The step count, whether the run's random constants are drawn, scratch (trig, R), the true
 state and rotation of the last step (the IMU's means over the step), scratch (a 3x3, the
-true mean rate and specific force of the step), and the sensors' states."""
+true mean rate and specific force of the step), the current in {n} the DVL's water track
+sees (m/s; 0 unless the caller sets it: the loop's sensor stage does), and the sensors' states."""
 
 Measurements = np.dtype(
     [
@@ -181,8 +183,19 @@ def sensors_step(s, sstate, rng, t, x, nu_dot, meas):
             sstate.rot_prev[i, j] = sstate.rot[i, j]
     meas.dvl.valid = False
     meas.dvl.lock = False
+    meas.dvl.water_valid = False
     if _due(s.dvl.period_steps, k):
-        dvl_sample(s.dvl, rng, x, s.seabed_depth, meas.dvl)
+        rot, c = sstate.rot, sstate.current
+        dvl_sample(
+            s.dvl,
+            rng,
+            x,
+            s.seabed_depth,
+            rot[0, 0] * c[0] + rot[1, 0] * c[1] + rot[2, 0] * c[2],
+            rot[0, 1] * c[0] + rot[1, 1] * c[1] + rot[2, 1] * c[2],
+            rot[0, 2] * c[0] + rot[1, 2] * c[1] + rot[2, 2] * c[2],
+            meas.dvl,
+        )
     meas.depth.valid = False
     if _due(s.depth.period_steps, k):
         depth_sample(s.depth, rng, x, meas.depth)
