@@ -3,6 +3,8 @@ estimate, its navigation and tracking figures side by side (docs/navigation.md).
 
 import numpy as np
 
+from ..sim import simulate
+
 GRADE_COLUMNS = (
     "suite",
     "position_error_rms_m",
@@ -38,8 +40,6 @@ def grade_rows(mission, suites, seeds=(0,), simulate_run=None):
         the waypoints, m; waypoints_hit: as judged on the estimate).
     """
     if simulate_run is None:
-        from .sim import simulate
-
         simulate_run = lambda m: simulate(m, notice=None)
     rows = []
     for suite in suites:

@@ -72,3 +72,6 @@ navigation:
   suite: auv-mems
   seabed_depth_m: 150.0
   seed: 1
+  filter:
+    # the current's random walk here is 0.002 m/s per 0.05 s step, 0.009 m/s/sqrt(s) (above)
+    current_walk_m_s_sqrt_s: 0.01
