@@ -82,6 +82,13 @@ def test_guidance_reads_the_estimate_and_the_record_the_truth(nav_result):
     hit = r.hit
     assert np.all(np.array(s["believed_miss_m"])[hit] <= r.hit_radius_m)
     assert np.array_equal(np.array(s["believed_miss_m"], dtype=float)[hit], r.closest[hit])
+    assert all(s["true_miss_m"][i] is not None for i in np.flatnonzero(hit))
+
+
+def test_a_waypoint_hit_at_the_start_has_its_true_miss():
+    """Case 1's first waypoint is the start: released at step 0, its true miss is the distance then."""
+    r = simulate(Mission.builtin("case1-nav").with_changes({"simulation.time_limit_s": 5.0}), notice=None)
+    assert r.hit[0] and r.navigation_summary["true_miss_m"][0] == pytest.approx(0.0, abs=1e-12)
 
 
 def test_a_run_is_reproducible_and_the_sensor_seed_is_its_own(nav_result):

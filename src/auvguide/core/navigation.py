@@ -90,9 +90,13 @@ def navigation_truth(nav, x, waypoints, active):
 
 @kernel(inline="always")
 def navigation_release_distance(nav, x, waypoints, active):
-    """The true distance to the waypoint just released (the one before the active one)."""
+    """The true distance to the waypoint just released (the one before the active one), also
+    its true closest approach if closer (a waypoint released at the step it became active)."""
     a = max(active[0] - 1, 0)
-    return np.sqrt((x[0] - waypoints[a, 0]) ** 2 + (x[1] - waypoints[a, 1]) ** 2 + (x[2] - waypoints[a, 2]) ** 2)
+    d = np.sqrt((x[0] - waypoints[a, 0]) ** 2 + (x[1] - waypoints[a, 1]) ** 2 + (x[2] - waypoints[a, 2]) ** 2)
+    if d < nav.true_closest[a]:
+        nav.true_closest[a] = d
+    return d
 
 
 @kernel(inline="always")
