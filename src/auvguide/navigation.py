@@ -10,7 +10,6 @@ standard deviations, NEES and NIS per step, and the summary metrics.
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.stats import chi2
 
 from .core.estimation.ins_ekf import AIDS, N, estimator_init, make_filter_state
 from .core.estimation.offline import run_navigation
@@ -24,12 +23,12 @@ NEES_BLOCKS = (("position", 3), ("velocity", 3), ("attitude", 3), ("all", N))
 class Navigation:
     """The estimate over a trajectory. Arrays are (n, k), SI, NED, radians.
 
-    x_hat: the estimate (n, 12) in the loop's layout; error: the error state (n, 19)
+    x_hat: the estimate (n, 12) in the loop's layout; error: the error state (n, 22)
     [position, velocity (NED), attitude (about {b}), accelerometer bias, gyro bias, heading
-    bias, gyro scale factors]; sigma: sqrt(diag P) (n, 19); nees: (n, 4) over NEES_BLOCKS
+    bias, gyro and accelerometer scale factors]; sigma: sqrt(diag P) (n, 22); nees: (n, 4) over NEES_BLOCKS
     (both NaN at the steps between covariance steps, where P is not current), nees_dof (n, 4)
     its degrees of freedom (the block's states of positive variance; a bias the sensors do
-    not have is left out); nis, nis_dof: (n, 5) per aid of AIDS (NaN / 0 where that aid had
+    not have is left out); nis, nis_dof: (n, 6) per aid of AIDS (NaN / 0 where that aid had
     no update); valid: (n, 6) which sensors of SENSORS
     delivered; metrics: the summary (``navigation_metrics``)."""
 
@@ -59,7 +58,7 @@ def body_acceleration(t, x):
     return np.gradient(np.asarray(x, float)[:, 6:12], np.asarray(t, float), axis=0, edge_order=2)
 
 
-def navigate(t, x, suite, filt, seed=0, nu_dot=None, x0_hat=None):
+def navigate(t, x, suite, filt, seed=0, nu_dot=None, x0_hat=None, current=None):
     """Run the sensors and the filter over a true trajectory.
 
     Parameters
@@ -78,6 +77,8 @@ def navigate(t, x, suite, filt, seed=0, nu_dot=None, x0_hat=None):
         True body accelerations (n, 6); by default ``body_acceleration(t, x)``.
     x0_hat : numpy.ndarray, optional
         Initial estimate (12); by default the true x[0].
+    current : sequence of 3 float, optional
+        A constant water current (m/s, NED) the DVL's water track sees (default: none).
 
     Returns
     -------
@@ -101,10 +102,12 @@ def navigate(t, x, suite, filt, seed=0, nu_dot=None, x0_hat=None):
     x0_hat = x[0].copy() if x0_hat is None else np.asarray(x0_hat, dtype=float)
     sstate, fstate, meas = make_suite_state(), make_filter_state(), make_measurements()
     sensors_init(suite, sstate, x[0])
+    if current is not None:
+        sstate.current = current
     estimator_init(filt, fstate, x0_hat)
     x_hat, error, sigma = np.empty((n, 12)), np.empty((n, N)), np.empty((n, N))
-    nees, nis, nees_dof = np.empty((n, 4)), np.empty((n, 5)), np.zeros((n, 4), dtype=np.int64)
-    nis_dof, valid = np.zeros((n, 5), dtype=np.int64), np.zeros((n, 6), dtype=np.bool_)
+    nees, nis, nees_dof = np.empty((n, 4)), np.empty((n, 6)), np.zeros((n, 4), dtype=np.int64)
+    nis_dof, valid = np.zeros((n, 6), dtype=np.int64), np.zeros((n, 6), dtype=np.bool_)
     run_navigation(
         suite,
         sstate,
@@ -190,6 +193,8 @@ def navigation_metrics(nav, x):
     95 % interval (expected: 0.95).
     """
     e = nav.error
+    from scipy.stats import chi2  # here: a run on the estimate (sim.py) does not load scipy
+
     out = {}
     for name, lo in (("position", 0), ("velocity", 3), ("attitude", 6)):
         norm = np.linalg.norm(e[:, lo : lo + 3], axis=1)
@@ -218,3 +223,52 @@ def navigation_metrics(nav, x):
         out[f"nis_{aid}_inside_95"] = float(np.mean(inside))
         out[f"nis_{aid}_updates"] = int(updated.sum())
     return out
+
+
+def loop_navigation_summary(t, x, x_hat, true_closest, closest):
+    """The navigation figures of a run on the estimate, from its recorded truth x and estimate
+    x_hat (n, 12): position error (|p - p_hat|, m) RMS, max and final; horizontal drift per
+    distance travelled at the end (-); attitude error RMS (rad; the Euler angles' differences,
+    yaw wrapped) and velocity error RMS (m/s, {b}); and per waypoint the true miss distance (the
+    true closest approach while it was active, m) beside the believed one (the estimate's,
+    judged by the waypoint manager).
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Recorded times (n,), s.
+    x, x_hat : numpy.ndarray
+        Recorded true states and estimates (n, 12).
+    true_closest, closest : numpy.ndarray
+        True and believed closest approach per waypoint (n_wp,), m (inf: never active).
+    """
+    dp = x[:, :3] - x_hat[:, :3]
+    norm = np.linalg.norm(dp, axis=1)
+    datt = x[:, 3:6] - x_hat[:, 3:6]
+    datt[:, 2] = (datt[:, 2] + np.pi) % (2.0 * np.pi) - np.pi
+    travelled = float(np.sum(np.linalg.norm(np.diff(x[:, :3], axis=0), axis=1))) if len(t) > 1 else 0.0
+    finite = lambda a: [float(v) if np.isfinite(v) else None for v in a]
+    return {
+        "position_error_rms_m": _rms(norm),
+        "position_error_max_m": float(np.max(norm)) if norm.size else float("nan"),
+        "position_error_final_m": float(norm[-1]) if norm.size else float("nan"),
+        "distance_m": travelled,
+        "drift_per_distance": float(np.linalg.norm(dp[-1, :2]) / travelled) if travelled > 0 else float("nan"),
+        "attitude_error_rms_rad": _rms(np.linalg.norm(datt, axis=1)),
+        "velocity_error_rms_m_s": _rms(np.linalg.norm(x[:, 6:9] - x_hat[:, 6:9], axis=1)),
+        "true_miss_m": finite(true_closest),
+        "believed_miss_m": finite(closest),
+    }
+
+
+def navigation_fields(mission, rec, n, navigation, closest):
+    """The Result fields of a run's navigation (none on the truth): the recorded columns and
+    the summary (``loop_navigation_summary``; closest: the believed closest approaches)."""
+    if navigation is None or mission.navigation is None:
+        return {}
+    columns = mission.navigation.columns
+    table = rec.navigation[:n]
+    summary = {}
+    if n > 0 and table.shape[1] == len(columns):
+        summary = loop_navigation_summary(rec.t[:n], rec.x[:n], table[:, :12], navigation.true_closest, closest)
+    return {"navigation": table, "navigation_columns": list(columns), "navigation_summary": summary}

@@ -26,6 +26,7 @@ from ..fields import NonNegativeFloat, PositiveFloat, PositiveInt, Scale, Strict
 from ..io import check_name
 from ..ocean import entry as _ocean  # noqa: F401  (reads current_field files, docs/ocean.md)
 from ..plugins import load_plugins
+from ..sensors.section import NavigationSection
 
 __all__ = ["MAX_STEPS", "MAX_SAMPLES", "REGISTRIES", "mission_file", "sections", "validate_mission"]
 
@@ -168,6 +169,7 @@ class MissionBase(Strict):
     acceptance_radius_m: PositiveFloat = 0.1
     saturation: StrictBool = False
     simulation: Simulation = Simulation()
+    navigation: Optional[NavigationSection] = None  # None: the truth (docs/navigation.md)
 
     @field_validator("name")
     @classmethod

@@ -3,37 +3,21 @@ consistency per step (docs/model.md §10.7).
 
 The error state of the truth against the estimate, in the filter's convention,
 
-    e = [p - p_hat, R nu_1 - v_hat, Log(R_hat^T R), b_a + s_a f_b - b_a_hat, b_g - b_g_hat,
-         b_psi - b_psi_hat, s_g - s_g_hat]
+    e = [p - p_hat, R nu_1 - v_hat, Log(R_hat^T R), b_a - b_a_hat, b_g - b_g_hat,
+         b_psi - b_psi_hat, s_g - s_g_hat, s_a - s_a_hat, c - c_hat]
 
-(b_a: the accelerometers' effective bias of the step's output, b_a + s_a f_b, as the filter
-models it; b_g the gyros' bias; b_psi the heading sensor's; s_g the gyros' scale-factor
-errors), and its normalised estimation error squared NEES = e_S^T P_SS^-1 e_S
-over the blocks S = position, velocity, attitude (3 each) and all 19 states.
+(b_a, b_g: the accelerometers' and gyros' biases; b_psi the heading sensor's; s_g, s_a the
+gyros' and accelerometers' scale-factor errors; c the current the DVL's water track sees), and
+its normalised estimation error squared NEES = e_S^T P_SS^-1 e_S over the blocks S = position,
+velocity, attitude (3 each) and all 25 states.
 """
 
 import numpy as np
 
 from ..jit import kernel
-from ..sensors.imu import specific_force
+from ..sensors.imu import log_rotation_of
 from ..sensors.suite import sensors_step
-from .ins_ekf import BA, BG, BH, SG, TH, N, P, V, estimator_step
-
-
-@kernel(inline="always")
-def log_rotation_of(rot_hat, rot, m3, out):
-    """out = Log(rot_hat^T rot) (3, the rotation vector)."""
-    for i in range(3):
-        for j in range(3):
-            m3[i, j] = rot_hat[0, i] * rot[0, j] + rot_hat[1, i] * rot[1, j] + rot_hat[2, i] * rot[2, j]
-    s0 = 0.5 * (m3[2, 1] - m3[1, 2])
-    s1 = 0.5 * (m3[0, 2] - m3[2, 0])
-    s2 = 0.5 * (m3[1, 0] - m3[0, 1])
-    sin_a = np.sqrt(s0 * s0 + s1 * s1 + s2 * s2)
-    cos_a = 0.5 * (m3[0, 0] + m3[1, 1] + m3[2, 2] - 1.0)
-    angle = np.arctan2(sin_a, cos_a)
-    scale = angle / sin_a if sin_a > 1e-12 else 1.0 + angle * angle / 6.0
-    out[0], out[1], out[2] = scale * s0, scale * s1, scale * s2
+from .ins_ekf import BA, BG, BH, SA, SG, TH, C, N, P, V, estimator_step
 
 
 @kernel(inline="always")
@@ -93,11 +77,11 @@ def run_navigation(
     valid,
 ):
     """sensors_step and estimator_step at every sample k of (t, x, nu_dot), recording x_hat (n, 12),
-    the error state (n, 19), the filter's std sqrt(diag P) (n, 19), NEES (n, 4: position, velocity,
+    the error state (n, 25), the filter's std sqrt(diag P) (n, 25), NEES (n, 4: position, velocity,
     attitude, all; sigma and NEES NaN at the steps where P is not current, between covariance steps)
     with its degrees of freedom (n, 4: the states of positive variance), the aids' NIS and degrees
-    of freedom (n, 5; 0: no update) and which sensors delivered (n, 6: imu, dvl, depth, heading,
-    usbl, gnss). rot, m3 (3, 3), chol (19, 19), y (19), index (19, int) are scratch."""
+    of freedom (n, 6; 0: no update) and which sensors delivered (n, 6: imu, dvl, depth, heading,
+    usbl, gnss). rot, m3 (3, 3), chol (25, 25), y (25), index (25, int) are scratch."""
     dt = s.dt
     for k in range(t.shape[0]):
         xk = x[k]
@@ -110,16 +94,16 @@ def run_navigation(
         rot[1, 0], rot[1, 1], rot[1, 2] = sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf
         rot[2, 0], rot[2, 1], rot[2, 2] = -st, ct * sf, ct * cf
         e = error[k]
-        f0, f1, f2 = specific_force(xk, nu_dot[k], rot, s.gravity)
         for i in range(3):
-            fi = f0 if i == 0 else (f1 if i == 1 else f2)
             e[P + i] = xk[i] - fstate.p[i]
             e[V + i] = rot[i, 0] * xk[6] + rot[i, 1] * xk[7] + rot[i, 2] * xk[8] - fstate.v[i]
-            e[BA + i] = sstate.imu.accel_bias[i] + sstate.imu.accel_scale[i] * fi - fstate.ba[i]
+            e[BA + i] = sstate.imu.accel_bias[i] - fstate.ba[i]
             e[BG + i] = sstate.imu.gyro_bias[i] - fstate.bg[i]
         e[BH] = sstate.heading.bias - fstate.bh
         for i in range(3):
             e[SG + i] = sstate.imu.gyro_scale[i] - fstate.sg[i]
+            e[SA + i] = sstate.imu.accel_scale[i] - fstate.sa[i]
+            e[C + i] = sstate.current[i] - fstate.c[i]
         log_rotation_of(fstate.rot, rot, m3, e[TH : TH + 3])
         fresh = fstate.covariance_fresh
         for i in range(N):
@@ -130,7 +114,7 @@ def run_navigation(
                 nees[k, b], nees_dof[k, b] = nees_of(fstate.P, e, lo, 3 if b < 3 else N, chol, y, index)
             else:
                 nees[k, b], nees_dof[k, b] = np.nan, 0
-        for i in range(5):
+        for i in range(6):
             nis_dof[k, i] = fstate.nis_dof[i]
             nis[k, i] = fstate.nis[i] if fstate.nis_dof[i] > 0 else np.nan
         valid[k, 0] = meas.imu.valid
