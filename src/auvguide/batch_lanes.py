@@ -19,7 +19,7 @@ from numba.typed import List
 
 from .core import metrics
 from .core.actuators import CHANNELS_MAX
-from .core.lanes import LANE_PLANTS
+from .core.lanes import LANE_LAWS, LANE_PLANTS
 from .core.lanes.block import WIDTH, make_blocks
 from .core.lanes.loop import lane_dtype, run_block
 from .core.loop import LoopState
@@ -44,12 +44,28 @@ def lane_plant(mission):
         return None
 
 
+def lane_law(mission):
+    """The lane entry of the mission's law when its record runs in lanes, else None (the law
+    then runs through its scalar kernel, lane by lane)."""
+    s = mission.stages
+    try:
+        entry = LANE_LAWS.for_dtype(s.control.dtype)
+    except RegistryError:
+        return None
+    return entry if entry.trait("ready")(s.control, s.controller_model) else None
+
+
+def _law_flags(mission):
+    law = lane_law(mission)
+    return None if law is None else law.trait("flags")(mission.stages.control, mission.stages.controller_model)
+
+
 def _group_key(mission, entry):
     s = mission.stages
     types = tuple(getattr(s, name).dtype for name in STAGE_FIELDS)
     states = tuple(getattr(mission.make_states(), name).dtype for name in STATE_FIELDS)
     flags = entry.trait("flags")(s.plant)
-    return entry.name, types, states, len(mission.waypoints), int(s.loop.control_every), flags
+    return entry.name, types, states, len(mission.waypoints), int(s.loop.control_every), flags, _law_flags(mission)
 
 
 def _stack(records):
@@ -63,8 +79,12 @@ def _stack(records):
 class _Group:
     """The arrays of one group of missions that share blocks."""
 
-    def __init__(self, missions, entry, flags):
-        self.missions, self.flags = missions, flags
+    def __init__(self, missions, entry):
+        self.missions = missions
+        self.flags = entry.trait("flags")(missions[0].stages.plant)
+        law, law_flags = lane_law(missions[0]), _law_flags(missions[0])
+        self.law_lanes = None if law is None else True
+        self.law_flags = (False, False) if law_flags is None else law_flags
         n, n_wp = len(missions), len(missions[0].waypoints)
         self.settings = [_stack([getattr(m.stages, name) for m in missions]) for name in STAGE_FIELDS]
         states = [m.make_states() for m in missions]
@@ -80,6 +100,8 @@ class _Group:
         self.blocks = make_blocks(n)
         for i, m in enumerate(missions):
             entry.kernels["pack"](self.blocks[i // WIDTH], i % WIDTH, m.stages.plant)
+            if law is not None:
+                law.kernels["pack"](self.blocks[i // WIDTH], i % WIDTH, m.stages.control, m.stages.controller_model)
 
     def run(self, block):
         i0 = block * WIDTH
@@ -95,7 +117,9 @@ class _Group:
             self.workspaces,
             self.controller_workspaces,
             self.rngs,
-            *self.flags,
+            self.flags,
+            self.law_flags,
+            self.law_lanes,
         )
 
     def result(self, i):
@@ -157,8 +181,7 @@ def run_lanes_with_states(missions, workers=None, progress=None):
     jobs = []
     for indices in groups:
         members = [missions[i] for i in indices]
-        entry = lane_plant(members[0])
-        group = _Group(members, entry, entry.trait("flags")(members[0].stages.plant))
+        group = _Group(members, lane_plant(members[0]))
         jobs += [(group, indices, b) for b in range(len(group.blocks))]
     done = 0
     with ThreadPoolExecutor(max_workers=workers) as pool:

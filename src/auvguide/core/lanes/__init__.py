@@ -5,7 +5,7 @@
 ``loop``: the block's closed loop.
 """
 
-from . import fossen  # noqa: F401  (registers the lane plant)
+from . import computed_torque, fossen  # noqa: F401  (registers the lane kernels)
 from .registry import LANE_LAWS, LANE_PLANTS
 
 __all__ = ["LANE_LAWS", "LANE_PLANTS"]

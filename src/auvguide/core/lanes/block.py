@@ -57,6 +57,10 @@ Block = np.dtype(
         ("z", *lanes(6)),
         ("v_known", *lanes(3)),
         ("tau_cmd", *lanes(6)),
+        ("sat", *lanes(12)),
+        ("tau_max", *lanes(6)),
+        ("integral_limit", *lanes(6)),
+        ("law_flags", *lanes(2)),
     ]
 )
 """One block of WIDTH vehicles (fields: rows x WIDTH)."""

@@ -96,6 +96,21 @@ def damping(Dl, Dq, lane, nr, diagonal):
 
 
 @kernel(inline="always")
+def model_forces(M_RB, M_A, Dl, Dq, WB, rg, rb, lane, cphi, sphi, cth, sth, u, v, w, p, q, r, nr, added, diagonal):
+    """C_RB(nu) nu + C_A(nu_r) nu_r + D(nu_r) nu_r + g(eta) of one lane, as a 6-tuple
+    (kinetics.hydro_forces_into: the same sums in the same order)."""
+    f0, f1, f2, f3, f4, f5 = coriolis(M_RB, lane, u, v, w, p, q, r)
+    f0, f1, f2, f3, f4, f5 = 0.0 + f0, 0.0 + f1, 0.0 + f2, 0.0 + f3, 0.0 + f4, 0.0 + f5
+    if added:
+        g0, g1, g2, g3, g4, g5 = coriolis(M_A, lane, nr[0], nr[1], nr[2], nr[3], nr[4], nr[5])
+        f0, f1, f2, f3, f4, f5 = f0 + g0, f1 + g1, f2 + g2, f3 + g3, f4 + g4, f5 + g5
+    d0, d1, d2, d3, d4, d5 = damping(Dl, Dq, lane, nr, diagonal)
+    f0, f1, f2, f3, f4, f5 = f0 + d0, f1 + d1, f2 + d2, f3 + d3, f4 + d4, f5 + d5
+    g0, g1, g2, g3, g4, g5 = restoring(WB, rg, rb, lane, cphi, sphi, cth, sth)
+    return f0 + g0, f1 + g1, f2 + g2, f3 + g3, f4 + g4, f5 + g5
+
+
+@kernel(inline="always")
 def rate_lanes(b, xin, xdot, added, diagonal):
     """xdot = f(xin, tau, v_c) for every lane of block b (dynamics.plant.plant_derivative);
     xin, xdot: (12, WIDTH) fields of b."""
@@ -119,15 +134,29 @@ def rate_lanes(b, xin, xdot, added, diagonal):
         c1 = R01 * vc0 + R11 * vc1 + R21 * vc2
         c2 = R02 * vc0 + R12 * vc1 + R22 * vc2
         nr = (u - c0, v - c1, w - c2, p - 0.0, q - 0.0, r - 0.0)
-        f0, f1, f2, f3, f4, f5 = coriolis(b.M_RB, lane, u, v, w, p, q, r)
-        f0, f1, f2, f3, f4, f5 = 0.0 + f0, 0.0 + f1, 0.0 + f2, 0.0 + f3, 0.0 + f4, 0.0 + f5
-        if added:
-            g0, g1, g2, g3, g4, g5 = coriolis(b.M_A, lane, nr[0], nr[1], nr[2], nr[3], nr[4], nr[5])
-            f0, f1, f2, f3, f4, f5 = f0 + g0, f1 + g1, f2 + g2, f3 + g3, f4 + g4, f5 + g5
-        d0, d1, d2, d3, d4, d5 = damping(b.D_lin, b.D_quad, lane, nr, diagonal)
-        f0, f1, f2, f3, f4, f5 = f0 + d0, f1 + d1, f2 + d2, f3 + d3, f4 + d4, f5 + d5
-        g0, g1, g2, g3, g4, g5 = restoring(b.WB, b.r_g, b.r_b, lane, cphi, sphi, cth, sth)
-        f = (f0 + g0, f1 + g1, f2 + g2, f3 + g3, f4 + g4, f5 + g5)
+        f = model_forces(
+            b.M_RB,
+            b.M_A,
+            b.D_lin,
+            b.D_quad,
+            b.WB,
+            b.r_g,
+            b.r_b,
+            lane,
+            cphi,
+            sphi,
+            cth,
+            sth,
+            u,
+            v,
+            w,
+            p,
+            q,
+            r,
+            nr,
+            added,
+            diagonal,
+        )
         # M nu_dot = tau - f + M_A nu_c_dot (dynamics.plant.body_acceleration_into)
         n0 = -(q * c2 - r * c1)
         n1 = -(r * c0 - p * c2)

@@ -1,5 +1,6 @@
-"""The closed loop over a block of vehicles (docs/scale.md): the plant step in SIMD lanes, every
-other stage through its scalar kernel, vehicle by vehicle, in the order of ``core/loop.py``.
+"""The closed loop over a block of vehicles (docs/scale.md): the plant step and, when its record
+has a lane kernel, the law in SIMD lanes; every other stage through its scalar kernel, vehicle
+by vehicle, in the order of ``core/loop.py``.
 
 Per plant step k, for each live lane: guidance (waypoints, then at a control sample the
 reference), control, actuators and the stop test exactly as the scalar loop does them; then
@@ -15,7 +16,7 @@ import numpy as np
 from ..actuators.stage import actuator_step
 from ..control.stage import control_reset, control_step
 from ..dynamics.integrator import all_finite
-from ..dynamics.kinematics import pitch_is_singular
+from ..dynamics.kinematics import pitch_is_singular, pose_error_into
 from ..dynamics.rates import plant_input_force
 from ..environment.stage import environment_init, environment_step
 from ..guidance.stage import guidance_init, guidance_reference, guidance_waypoints
@@ -23,7 +24,7 @@ from ..jit import kernel
 from ..metrics import clear_outcome, metrics_control_sample, metrics_release, metrics_step
 from ..status import FINISHED, NON_FINITE, PITCH_SINGULAR, TIME_LIMIT
 from .block import WIDTH
-from .registry import lanes_plant_step
+from .registry import lanes_law_reset, lanes_law_step, lanes_plant_step
 
 
 def lane_dtype(n_waypoints, n_run, n_leg, n_channels):
@@ -57,14 +58,18 @@ def _stop(loop, k, done):
 
 
 @kernel()
-def run_block(b, i0, n_live, P, CM, C, G, A, E, MS, LOOP, GS, CS, AS, ES, RUNS, LS, WS, WSC, rngs, added, diagonal):
+def run_block(
+    b, i0, n_live, P, CM, C, G, A, E, MS, LOOP, GS, CS, AS, ES, RUNS, LS, WS, WSC, rngs, flags, law_flags, law_lanes
+):
     """Run vehicles i0 .. i0 + n_live - 1 (lanes 0 .. n_live - 1 of block b) to their stops.
 
     P, CM, C, G, A, E, MS, LOOP: per-vehicle settings (plant, controller model, law, guidance,
     actuators, current, metrics, loop); GS, CS, AS, ES: stage states; RUNS: ``lane_dtype``
     records; LS: LoopState records; WS, WSC: the plant's and the controller's workspaces;
-    rngs: each vehicle's generator. Every vehicle's control period is LOOP[i0].control_every.
-    Each run's status and steps go to RUNS[i].status, .steps."""
+    rngs: each vehicle's generator; flags, law_flags: the plant's and the law's shared flags
+    (``registry``); law_lanes: True to run the law in lanes, None for its scalar kernel (a None
+    argument: the other form is pruned when compiled). Every vehicle's control period is
+    LOOP[i0].control_every. Each run's status and steps go to RUNS[i].status, .steps."""
     alive = np.zeros(WIDTH, np.bool_)
     for lane in range(n_live):
         i = i0 + lane
@@ -82,27 +87,57 @@ def run_block(b, i0, n_live, P, CM, C, G, A, E, MS, LOOP, GS, CS, AS, ES, RUNS, 
     control_every = LOOP[i0].control_every
     while live > 0:
         sample = k % control_every == 0
-        for lane in range(n_live):
+        for lane in range(n_live):  # guidance (and the law's inputs)
             if not alive[lane]:
                 continue
             i = i0 + lane
             r, ls, loop = RUNS[i], LS[i], LOOP[i]
-            waypoints, n_wp = r.waypoints, r.waypoints.shape[0]
             dt = loop.dt
             t = k * dt
-            released = guidance_waypoints(G[i], GS[i], waypoints, ls.x, t, dt, WS[i], ls.active, r.hit_time, r.closest)
+            released = guidance_waypoints(
+                G[i], GS[i], r.waypoints, ls.x, t, dt, WS[i], ls.active, r.hit_time, r.closest
+            )
             if released >= 0.0:
                 metrics_release(MS[i], r, released, dt)
-                control_reset(C[i], CS[i])
+                if law_lanes is None:
+                    control_reset(C[i], CS[i])
+                else:
+                    lanes_law_reset(C[i], b, lane)
             if sample:
-                dt_c = dt * control_every
-                guidance_reference(G[i], GS[i], waypoints, ls.x, t, dt_c, ls.active, ls.ref)
-                control_step(C[i], CM[i], CS[i], ls.x, ls.ref, ls.v_c, dt_c, WSC[i], ls.e, ls.tau_cmd, ls.sat)
+                guidance_reference(G[i], GS[i], r.waypoints, ls.x, t, dt * control_every, ls.active, ls.ref)
+                if law_lanes is not None:
+                    pose_error_into(ls.x, ls.ref[0], ls.e)
+                    for j in range(12):
+                        b.x[j, lane] = ls.x[j]
+                        b.sat[j, lane] = ls.sat[j]
+                    for j in range(6):
+                        b.e[j, lane] = ls.e[j]
+                        for row in range(3):
+                            b.ref[6 * row + j, lane] = ls.ref[row, j]
+                    for j in range(3):
+                        b.v_c[j, lane] = ls.v_c[j]
+        if law_lanes is not None and sample:
+            lanes_law_step(C[i0], b, LOOP[i0].dt * control_every, law_flags[0], law_flags[1])
+        for lane in range(n_live):  # control, actuators, the stop test
+            if not alive[lane]:
+                continue
+            i = i0 + lane
+            r, ls, loop = RUNS[i], LS[i], LOOP[i]
+            dt = loop.dt
+            if sample:
+                if law_lanes is None:
+                    dt_c = dt * control_every
+                    control_step(C[i], CM[i], CS[i], ls.x, ls.ref, ls.v_c, dt_c, WSC[i], ls.e, ls.tau_cmd, ls.sat)
+                else:
+                    for j in range(6):
+                        ls.tau_cmd[j] = b.tau_cmd[j, lane]
+                    for j in range(12):
+                        ls.sat[j] = np.int64(b.sat[j, lane])
                 metrics_control_sample(MS[i], r, ls.e, dt)
             b.allocation_error[0, lane] = actuator_step(
                 A[i], AS[i], ls.tau_cmd, dt, ls.actuator_out, ls.actuator_sat, ls.sat, ls.tau
             )
-            status = _stop(loop, k, ls.active[0] >= n_wp)
+            status = _stop(loop, k, ls.active[0] >= r.waypoints.shape[0])
             if status < 0 and pitch_is_singular(ls.x[4]):
                 status = PITCH_SINGULAR
             if status >= 0:
@@ -118,8 +153,8 @@ def run_block(b, i0, n_live, P, CM, C, G, A, E, MS, LOOP, GS, CS, AS, ES, RUNS, 
                 b.v_c[j, lane] = ls.v_c[j]
         if live == 0:
             break
-        lanes_plant_step(P[i0], b, added, diagonal)
-        for lane in range(n_live):
+        lanes_plant_step(P[i0], b, flags[0], flags[1])
+        for lane in range(n_live):  # metrics, the finiteness test, the current
             if not alive[lane]:
                 continue
             i = i0 + lane
