@@ -84,7 +84,7 @@ class _Group:
         self.flags = entry.trait("flags")(missions[0].stages.plant)
         law, law_flags = lane_law(missions[0]), _law_flags(missions[0])
         self.law_lanes = None if law is None else True
-        self.law_flags = (False, False) if law_flags is None else law_flags
+        self.law_flags = (None, None) if law_flags is None else law_flags
         n, n_wp = len(missions), len(missions[0].waypoints)
         self.settings = [_stack([getattr(m.stages, name) for m in missions]) for name in STAGE_FIELDS]
         states = [m.make_states() for m in missions]

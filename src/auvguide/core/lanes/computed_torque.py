@@ -31,13 +31,40 @@ def _pd(b, i, lane, eta_dot):
     )
 
 
+@kernel(inline="always")
+def _axis(b, i, lane, nd, f, n0, n1, n2, dt_c, saturate, added):
+    """Axis i of one lane: tau_i = (M nu_dot_d)_i + f_i - (M_A nu_c_dot)_i, then the stage's
+    saturation and conditional integration (control/stage.py: _force, _step)."""
+    t = 0.0
+    for j in range(6):
+        t += b.c_M[6 * i + j, lane] * nd[j]
+    t = t + f
+    if added is not None:
+        t -= b.c_M_A[6 * i, lane] * n0
+        t -= b.c_M_A[6 * i + 1, lane] * n1
+        t -= b.c_M_A[6 * i + 2, lane] * n2
+    was = b.sat[i, lane]
+    limit_tau = b.tau_max[i, lane]
+    clipped = saturate and abs(t) > limit_tau
+    if clipped:
+        t = limit_tau if t > 0.0 else -limit_tau
+    b.tau_cmd[i, lane] = t
+    b.sat[i, lane] = 1.0 if clipped else 0.0
+    z = b.z[i, lane]
+    limit = b.integral_limit[i, lane]
+    if not clipped and was == 0.0:
+        z = min(max(z + b.e[i, lane] * dt_c, -limit), limit)
+    b.z[i, lane] = z
+    b.sat[6 + i, lane] = 1.0 if abs(z) >= limit else 0.0
+
+
 @kernel()
 def step_lanes(b, dt_c, added, diagonal):
     """One control sample of every lane of b: b.tau_cmd and b.sat from b.x, b.ref, b.e, b.z,
     b.v_c and the sat flags of the last step (b.sat on entry); b.z advanced. added, diagonal:
     the controller model's flags (one value for the batch)."""
     for lane in range(WIDTH):
-        saturate, feedforward = b.law_flags[0, lane] != 0.0, b.law_flags[1, lane] != 0.0
+        feedforward = b.law_flags[1, lane] != 0.0
         phi, theta, psi = b.x[3, lane], b.x[4, lane], b.x[5, lane]
         u, v, w, p, q, r = b.x[6, lane], b.x[7, lane], b.x[8, lane], b.x[9, lane], b.x[10, lane], b.x[11, lane]
         sphi, cphi = sincos(phi)
@@ -107,29 +134,13 @@ def step_lanes(b, dt_c, added, diagonal):
             added,
             diagonal,
         )
-        for i in range(6):
-            acc = 0.0
-            for j in range(6):
-                acc += b.c_M[6 * i + j, lane] * nd[j]
-            t = acc + f[i]
-            if added:
-                t -= b.c_M_A[6 * i, lane] * n0
-                t -= b.c_M_A[6 * i + 1, lane] * n1
-                t -= b.c_M_A[6 * i + 2, lane] * n2
-            # the stage: saturation, then conditional integration (control/stage.py: _step)
-            was = b.sat[i, lane]
-            limit_tau = b.tau_max[i, lane]
-            clipped = saturate and abs(t) > limit_tau
-            if clipped:
-                t = limit_tau if t > 0.0 else -limit_tau
-            b.tau_cmd[i, lane] = t
-            b.sat[i, lane] = 1.0 if clipped else 0.0
-            z = b.z[i, lane]
-            limit = b.integral_limit[i, lane]
-            if not clipped and was == 0.0:
-                z = min(max(z + b.e[i, lane] * dt_c, -limit), limit)
-            b.z[i, lane] = z
-            b.sat[6 + i, lane] = 1.0 if abs(z) >= limit else 0.0
+        saturate = b.law_flags[0, lane] != 0.0
+        _axis(b, 0, lane, nd, f[0], n0, n1, n2, dt_c, saturate, added)
+        _axis(b, 1, lane, nd, f[1], n0, n1, n2, dt_c, saturate, added)
+        _axis(b, 2, lane, nd, f[2], n0, n1, n2, dt_c, saturate, added)
+        _axis(b, 3, lane, nd, f[3], n0, n1, n2, dt_c, saturate, added)
+        _axis(b, 4, lane, nd, f[4], n0, n1, n2, dt_c, saturate, added)
+        _axis(b, 5, lane, nd, f[5], n0, n1, n2, dt_c, saturate, added)
 
 
 @kernel(inline="always")
@@ -159,8 +170,8 @@ def ready(c, model):
 
 
 def batch_flags(c, model):
-    """What one batch shares: the controller model's (has_added_mass, diagonal_damping)."""
-    return bool(model.has_added_mass), bool(model.diagonal_damping)
+    """What one batch shares: the controller model's (has_added_mass, diagonal_damping), True or None."""
+    return (True if model.has_added_mass else None), (True if model.diagonal_damping else None)
 
 
 ENTRY = LANE_LAWS.register(

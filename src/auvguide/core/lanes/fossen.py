@@ -4,7 +4,9 @@ the RK4 step, each a loop over the block's lanes (docs/scale.md).
 Every operation is the scalar kernel's, in the same order (``dynamics/plant.py``,
 ``kinetics.py``, ``kinematics.py``, ``integrator.py``), so a lane's result equals the scalar
 run's but for sin and cos (``trig``), within round-off. ``added`` and ``diagonal`` (the records'
-``has_added_mass``, ``diagonal_damping``) are one value for the whole batch.
+``has_added_mass``, ``diagonal_damping``) are one value for the whole batch, passed as True or
+None: a None argument prunes its branch when the kernel compiles, so the loop over lanes has
+no branch on them and vectorises.
 """
 
 import numpy as np
@@ -34,17 +36,24 @@ def restoring(WB, rg, rb, lane, cphi, sphi, cth, sth):
 
 
 @kernel(inline="always")
+def dot6(M, i, lane, n):
+    """Row i of the (36, WIDTH) matrix rows M times the 6-tuple n, summed from 0 in order j = 0..5."""
+    acc = 0.0
+    acc += M[6 * i, lane] * n[0]
+    acc += M[6 * i + 1, lane] * n[1]
+    acc += M[6 * i + 2, lane] * n[2]
+    acc += M[6 * i + 3, lane] * n[3]
+    acc += M[6 * i + 4, lane] * n[4]
+    acc += M[6 * i + 5, lane] * n[5]
+    return acc
+
+
+@kernel(inline="always")
 def coriolis(M, lane, u, v, w, p, q, r):
     """C(nu) nu in Kirchhoff form for the (36, WIDTH) matrix rows M (kinetics.add_coriolis_times)."""
-    a0 = a1 = a2 = a3 = a4 = a5 = 0.0
     n = (u, v, w, p, q, r)
-    for j in range(6):
-        a0 += M[j, lane] * n[j]
-        a1 += M[6 + j, lane] * n[j]
-        a2 += M[12 + j, lane] * n[j]
-        a3 += M[18 + j, lane] * n[j]
-        a4 += M[24 + j, lane] * n[j]
-        a5 += M[30 + j, lane] * n[j]
+    a0, a1, a2 = dot6(M, 0, lane, n), dot6(M, 1, lane, n), dot6(M, 2, lane, n)
+    a3, a4, a5 = dot6(M, 3, lane, n), dot6(M, 4, lane, n), dot6(M, 5, lane, n)
     return (
         q * a2 - r * a1,
         r * a0 - p * a2,
@@ -72,9 +81,18 @@ def rotation(cphi, sphi, cth, sth, cpsi, spsi):
 
 
 @kernel(inline="always")
+def _damping_row(Dl, Dq, i, lane, nr):
+    """Row i of D(nu_r) nu_r with full matrices, summed from 0 in order j = 0..5."""
+    acc = 0.0
+    for j in range(6):
+        acc += (Dl[6 * i + j, lane] + Dq[6 * i + j, lane] * abs(nr[j])) * nr[j]
+    return acc
+
+
+@kernel(inline="always")
 def damping(Dl, Dq, lane, nr, diagonal):
     """D(nu_r) nu_r of one lane (kinetics.add_damping_times), as a 6-tuple."""
-    if diagonal:
+    if diagonal is not None:
         return (
             (Dl[0, lane] + Dq[0, lane] * abs(nr[0])) * nr[0],
             (Dl[7, lane] + Dq[7, lane] * abs(nr[1])) * nr[1],
@@ -83,16 +101,14 @@ def damping(Dl, Dq, lane, nr, diagonal):
             (Dl[28, lane] + Dq[28, lane] * abs(nr[4])) * nr[4],
             (Dl[35, lane] + Dq[35, lane] * abs(nr[5])) * nr[5],
         )
-    d0 = d1 = d2 = d3 = d4 = d5 = 0.0
-    for j in range(6):
-        m = abs(nr[j])
-        d0 += (Dl[j, lane] + Dq[j, lane] * m) * nr[j]
-        d1 += (Dl[6 + j, lane] + Dq[6 + j, lane] * m) * nr[j]
-        d2 += (Dl[12 + j, lane] + Dq[12 + j, lane] * m) * nr[j]
-        d3 += (Dl[18 + j, lane] + Dq[18 + j, lane] * m) * nr[j]
-        d4 += (Dl[24 + j, lane] + Dq[24 + j, lane] * m) * nr[j]
-        d5 += (Dl[30 + j, lane] + Dq[30 + j, lane] * m) * nr[j]
-    return d0, d1, d2, d3, d4, d5
+    return (
+        _damping_row(Dl, Dq, 0, lane, nr),
+        _damping_row(Dl, Dq, 1, lane, nr),
+        _damping_row(Dl, Dq, 2, lane, nr),
+        _damping_row(Dl, Dq, 3, lane, nr),
+        _damping_row(Dl, Dq, 4, lane, nr),
+        _damping_row(Dl, Dq, 5, lane, nr),
+    )
 
 
 @kernel(inline="always")
@@ -101,7 +117,7 @@ def model_forces(M_RB, M_A, Dl, Dq, WB, rg, rb, lane, cphi, sphi, cth, sth, u, v
     (kinetics.hydro_forces_into: the same sums in the same order)."""
     f0, f1, f2, f3, f4, f5 = coriolis(M_RB, lane, u, v, w, p, q, r)
     f0, f1, f2, f3, f4, f5 = 0.0 + f0, 0.0 + f1, 0.0 + f2, 0.0 + f3, 0.0 + f4, 0.0 + f5
-    if added:
+    if added is not None:
         g0, g1, g2, g3, g4, g5 = coriolis(M_A, lane, nr[0], nr[1], nr[2], nr[3], nr[4], nr[5])
         f0, f1, f2, f3, f4, f5 = f0 + g0, f1 + g1, f2 + g2, f3 + g3, f4 + g4, f5 + g5
     d0, d1, d2, d3, d4, d5 = damping(Dl, Dq, lane, nr, diagonal)
@@ -111,23 +127,24 @@ def model_forces(M_RB, M_A, Dl, Dq, WB, rg, rb, lane, cphi, sphi, cth, sth, u, v
 
 
 @kernel(inline="always")
-def rate_lanes(b, xin, xdot, added, diagonal):
-    """xdot = f(xin, tau, v_c) for every lane of block b (dynamics.plant.plant_derivative);
-    xin, xdot: (12, WIDTH) fields of b."""
+def rate_lanes(b, added, diagonal):
+    """b.k = f(b.xs, b.tau, b.v_c) for every lane of block b (dynamics.plant.plant_derivative).
+    The rows are read and written as fields of b itself, so the compiler sees that they do not
+    overlap and vectorises the loop over lanes."""
     for lane in range(WIDTH):
-        phi, theta, psi = xin[3, lane], xin[4, lane], xin[5, lane]
-        u, v, w, p, q, r = xin[6, lane], xin[7, lane], xin[8, lane], xin[9, lane], xin[10, lane], xin[11, lane]
+        phi, theta, psi = b.xs[3, lane], b.xs[4, lane], b.xs[5, lane]
+        u, v, w, p, q, r = b.xs[6, lane], b.xs[7, lane], b.xs[8, lane], b.xs[9, lane], b.xs[10, lane], b.xs[11, lane]
         sphi, cphi = sincos(phi)
         sth, cth = sincos(theta)
         spsi, cpsi = sincos(psi)
         R00, R01, R02, R10, R11, R12, R20, R21, R22 = rotation(cphi, sphi, cth, sth, cpsi, spsi)
-        xdot[0, lane] = R00 * u + R01 * v + R02 * w
-        xdot[1, lane] = R10 * u + R11 * v + R12 * w
-        xdot[2, lane] = R20 * u + R21 * v + R22 * w
+        b.k[0, lane] = R00 * u + R01 * v + R02 * w
+        b.k[1, lane] = R10 * u + R11 * v + R12 * w
+        b.k[2, lane] = R20 * u + R21 * v + R22 * w
         qs = q * sphi + r * cphi
-        xdot[3, lane] = p + qs * sth / cth
-        xdot[4, lane] = q * cphi - r * sphi
-        xdot[5, lane] = qs / cth
+        b.k[3, lane] = p + qs * sth / cth
+        b.k[4, lane] = q * cphi - r * sphi
+        b.k[5, lane] = qs / cth
         # the current in {b} and its rate (kinematics.current_in_body_into)
         vc0, vc1, vc2 = b.v_c[0, lane], b.v_c[1, lane], b.v_c[2, lane]
         c0 = R00 * vc0 + R10 * vc1 + R20 * vc2
@@ -167,7 +184,7 @@ def rate_lanes(b, xin, xdot, added, diagonal):
         rhs3 = b.tau[3, lane] - f[3]
         rhs4 = b.tau[4, lane] - f[4]
         rhs5 = b.tau[5, lane] - f[5]
-        if added:
+        if added is not None:
             MA = b.M_A
             rhs0 = rhs0 + MA[0, lane] * n0 + MA[1, lane] * n1 + MA[2, lane] * n2
             rhs1 = rhs1 + MA[6, lane] * n0 + MA[7, lane] * n1 + MA[8, lane] * n2
@@ -177,11 +194,12 @@ def rate_lanes(b, xin, xdot, added, diagonal):
             rhs5 = rhs5 + MA[30, lane] * n0 + MA[31, lane] * n1 + MA[32, lane] * n2
         rhs = (rhs0, rhs1, rhs2, rhs3, rhs4, rhs5)
         Mi = b.M_inv
-        for i in range(6):
-            acc = 0.0
-            for j in range(6):
-                acc += Mi[6 * i + j, lane] * rhs[j]
-            xdot[6 + i, lane] = acc
+        b.k[6, lane] = dot6(Mi, 0, lane, rhs)
+        b.k[7, lane] = dot6(Mi, 1, lane, rhs)
+        b.k[8, lane] = dot6(Mi, 2, lane, rhs)
+        b.k[9, lane] = dot6(Mi, 3, lane, rhs)
+        b.k[10, lane] = dot6(Mi, 4, lane, rhs)
+        b.k[11, lane] = dot6(Mi, 5, lane, rhs)
 
 
 @kernel()
@@ -190,22 +208,25 @@ def rk4_lanes(b, added, diagonal):
     current b.v_c held over the step b.dt, into b.x_next (integrator.rk4_step: the same sums in
     the same order)."""
     x, xs, acc, k, dt = b.x, b.xs, b.acc, b.k, b.dt
-    rate_lanes(b, x, k, added, diagonal)
+    for i in range(12):
+        for lane in range(WIDTH):
+            xs[i, lane] = x[i, lane]
+    rate_lanes(b, added, diagonal)
     for i in range(12):
         for lane in range(WIDTH):
             acc[i, lane] = k[i, lane]
             xs[i, lane] = x[i, lane] + 0.5 * dt[0, lane] * k[i, lane]
-    rate_lanes(b, xs, k, added, diagonal)
+    rate_lanes(b, added, diagonal)
     for i in range(12):
         for lane in range(WIDTH):
             acc[i, lane] = acc[i, lane] + 2.0 * k[i, lane]
             xs[i, lane] = x[i, lane] + 0.5 * dt[0, lane] * k[i, lane]
-    rate_lanes(b, xs, k, added, diagonal)
+    rate_lanes(b, added, diagonal)
     for i in range(12):
         for lane in range(WIDTH):
             acc[i, lane] = acc[i, lane] + 2.0 * k[i, lane]
             xs[i, lane] = x[i, lane] + dt[0, lane] * k[i, lane]
-    rate_lanes(b, xs, k, added, diagonal)
+    rate_lanes(b, added, diagonal)
     for i in range(12):
         for lane in range(WIDTH):
             b.x_next[i, lane] = x[i, lane] + dt[0, lane] / 6.0 * (acc[i, lane] + k[i, lane])
@@ -221,8 +242,8 @@ def pack(b, lane, model):
 
 
 def batch_flags(model):
-    """What one batch shares: (has_added_mass, diagonal_damping) of the model."""
-    return bool(model.has_added_mass), bool(model.diagonal_damping)
+    """What one batch shares: (has_added_mass, diagonal_damping) of the model, True or None."""
+    return (True if model.has_added_mass else None), (True if model.diagonal_damping else None)
 
 
 ENTRY = LANE_PLANTS.register(
