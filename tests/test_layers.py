@@ -21,6 +21,7 @@ LAYERS = [
             "auvguide.sim",
             "auvguide.results",
             "auvguide.batch",
+            "auvguide.batch_lanes",
             "auvguide.open_loop",
             "auvguide.path_following",
             "auvguide.navigation",

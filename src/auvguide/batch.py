@@ -4,12 +4,15 @@ A variant is a mission with some of its file's fields overridden, named by
 dotted paths into the mission file (:mod:`auvguide.missions.paths`): ``{"current.seed": 7,
 "controller.mass_scale": 1.2, "initial_state.position_m": [1, 0, 0]}``. Each variant is
 validated like a mission file. The kernel releases the GIL, so a thread pool runs one
-variant per core with no copies and no pickling; results equal single runs exactly.
+variant per core with no copies and no pickling; results equal single runs exactly. Missions
+whose stages have lane kernels run eight to a block in SIMD lanes (``batch_lanes``,
+docs/scale.md), equal to single runs to round-off.
 """
 
 import os
 from concurrent.futures import ThreadPoolExecutor, as_completed
 
+from .batch_lanes import run_lanes, split_lanes
 from .missions import build_mission, load_mission, paths
 from .sim import allocate, make_result, run_kernel
 
@@ -80,9 +83,14 @@ def run_batch(missions, workers=None, progress=None):
     missions = list(missions)
     workers = workers or os.cpu_count() or 1
     results = Runs([None] * len(missions))
+    lanes, scalar = split_lanes(missions)  # the missions the lane kernels can run (batch_lanes.py)
+    if lanes:
+        report = None if progress is None else (lambda done, total: progress(done, len(missions)))
+        for i, result in zip(lanes, run_lanes([missions[i] for i in lanes], workers, report), strict=True):
+            results[i] = result
     with ThreadPoolExecutor(max_workers=workers) as pool:
-        futures = {pool.submit(run_one, m): i for i, m in enumerate(missions)}
-        for done, future in enumerate(as_completed(futures), start=1):
+        futures = {pool.submit(run_one, missions[i]): i for i in scalar}
+        for done, future in enumerate(as_completed(futures), start=len(lanes) + 1):
             results[futures[future]] = future.result()
             if progress is not None:
                 progress(done, len(missions))

@@ -150,6 +150,20 @@ def lane_groups(missions):
     return list(groups.values()), scalar
 
 
+MIN_GROUP = WIDTH // 2
+"""The fewest missions of one group worth a block (fewer run faster on the scalar path)."""
+
+
+def split_lanes(missions):
+    """(indices that run in lanes, indices that run on the scalar path): the missions of the
+    lane groups with at least MIN_GROUP members, and the others."""
+    groups, scalar = lane_groups(missions)
+    lanes = []
+    for indices in groups:
+        (lanes if len(indices) >= MIN_GROUP else scalar).extend(indices)
+    return sorted(lanes), sorted(scalar)
+
+
 def run_lanes(missions, workers=None, progress=None):
     """Run missions that all have lane kernels (``lane_plant``) in blocks; their Results in order.
 

@@ -4,8 +4,9 @@ Default: an embedded ``distributed.LocalCluster`` with one single-threaded worke
 process per core. With ``scheduler="tcp://HOST:PORT"``: an existing cluster (its
 workers need the same auvguide installed). A task is a chunk of run ids; the worker
 rebuilds the campaign from plain data (cached per process), draws each run's
-parameters (:mod:`.sampling`, a pure function of the seed and the run id), runs it
-with :func:`auvguide.batch.run_one` and returns plain rows. The main process writes
+parameters (:mod:`.sampling`, a pure function of the seed and the run id), runs the
+chunk with :func:`auvguide.batch.run_batch` (eight runs to a block in SIMD lanes when the
+stages allow it) and returns plain rows. The main process writes
 each chunk to SQLite in one transaction as it finishes (``as_completed``), so an
 interruption loses at most the chunks in flight; ``resume`` computes only the run
 ids that are missing. Chunking and the number of workers change nothing in the rows.
@@ -23,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..batch import run_one, variant
+from ..batch import run_batch, run_one, variant
 from ..errors import InputError
 from ..signals import interrupts
 from .sampling import draw
@@ -116,11 +117,30 @@ def run_row(campaign, run_id):
     return result_row(d, run_one(mission), keys)
 
 
+def chunk_rows(campaign, run_ids):
+    """The rows of run_ids: drawn and built one by one, run together by ``run_batch`` on one
+    thread (in SIMD lanes when the stages allow it, docs/scale.md); the same rows as run_row's."""
+    keys = list(campaign.spec.parameters)
+    rows, draws, missions, places = [None] * len(run_ids), [], [], []
+    for place, run_id in enumerate(run_ids):
+        d = draw(campaign, int(run_id))
+        try:
+            missions.append(variant(campaign.base, d.overrides))
+        except InputError as err:
+            rows[place] = invalid_row(d, err, keys)
+            continue
+        draws.append(d)
+        places.append(place)
+    for place, d, result in zip(places, draws, run_batch(missions, workers=1), strict=True):
+        rows[place] = result_row(d, result, keys)
+    return rows
+
+
 def run_chunk(payload, run_ids):
     """A Dask task: the rows of run_ids (plain dicts), the worker's name and the wall time."""
     start = time.perf_counter()
     campaign = _cached_campaign(payload)
-    rows = [run_row(campaign, int(i)) for i in run_ids]
+    rows = chunk_rows(campaign, run_ids)
     return {"rows": rows, "worker": f"{socket.gethostname()}:{os.getpid()}", "wall_time_s": time.perf_counter() - start}
 
 
