@@ -97,7 +97,7 @@ def test_eligibility_comes_from_the_registries():
     assert lane_plant(variant("case1", {"simulation.control": "continuous"})) is None
     assert lane_plant(variant("remus100-alos", {})) is None  # hull-and-fins plant: no lane kernel
     few = [variant("case1", {"controller.mass_scale": 1.0 + 0.01 * i}) for i in range(3)]
-    assert split_lanes(few) == ([], [0, 1, 2])  # fewer than half a block: the scalar path
+    assert split_lanes(few) == ([], [0, 1, 2])  # less than a block: the scalar path
 
 
 @pytest.mark.parametrize("name", ["rk4_lanes", "step_lanes"])

@@ -150,8 +150,9 @@ def lane_groups(missions):
     return list(groups.values()), scalar
 
 
-MIN_GROUP = WIDTH // 2
-"""The fewest missions of one group worth a block (fewer run faster on the scalar path)."""
+MIN_GROUP = WIDTH
+"""The fewest missions of one group that run in lanes: a full block (fewer run on the scalar
+path, where a batch equals its single runs to the last bit)."""
 
 
 def split_lanes(missions):
