@@ -12,7 +12,7 @@ docs/scale.md), equal to single runs to round-off.
 import os
 from concurrent.futures import ThreadPoolExecutor, as_completed
 
-from .batch_lanes import run_lanes, split_lanes
+from .batch_lanes import run_batch_parts
 from .missions import build_mission, load_mission, paths
 from .sim import allocate, make_result, run_kernel
 
@@ -83,11 +83,10 @@ def run_batch(missions, workers=None, progress=None):
     missions = list(missions)
     workers = workers or os.cpu_count() or 1
     results = Runs([None] * len(missions))
-    lanes, scalar = split_lanes(missions)  # the missions the lane kernels can run (batch_lanes.py)
-    if lanes:
-        report = None if progress is None else (lambda done, total: progress(done, len(missions)))
-        for i, result in zip(lanes, run_lanes([missions[i] for i in lanes], workers, report), strict=True):
-            results[i] = result
+    report = None if progress is None else (lambda done, total: progress(done, len(missions)))
+    lanes, scalar = run_batch_parts(missions, workers, report)  # in SIMD lanes where they can (batch_lanes.py)
+    for i, result in lanes.items():
+        results[i] = result
     with ThreadPoolExecutor(max_workers=workers) as pool:
         futures = {pool.submit(run_one, missions[i]): i for i in scalar}
         for done, future in enumerate(as_completed(futures), start=len(lanes) + 1):

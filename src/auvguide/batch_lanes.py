@@ -61,9 +61,9 @@ def _law_flags(mission):
 
 
 def _group_key(mission, entry):
-    s = mission.stages
+    s, made = mission.stages, mission.make_states()
     types = tuple(getattr(s, name).dtype for name in STAGE_FIELDS)
-    states = tuple(getattr(mission.make_states(), name).dtype for name in STATE_FIELDS)
+    states = tuple(getattr(made, name).dtype for name in STATE_FIELDS)
     flags = entry.trait("flags")(s.plant)
     return entry.name, types, states, len(mission.waypoints), int(s.loop.control_every), flags, _law_flags(mission)
 
@@ -158,11 +158,27 @@ path, where a batch equals its single runs to the last bit)."""
 def split_lanes(missions):
     """(indices that run in lanes, indices that run on the scalar path): the missions of the
     lane groups with at least MIN_GROUP members, and the others."""
+    groups, scalar = _split(missions)
+    return sorted(i for g in groups for i in g), scalar
+
+
+def _split(missions):
     groups, scalar = lane_groups(missions)
-    lanes = []
+    kept = []
     for indices in groups:
-        (lanes if len(indices) >= MIN_GROUP else scalar).extend(indices)
-    return sorted(lanes), sorted(scalar)
+        if len(indices) >= MIN_GROUP:
+            kept.append(indices)
+        else:
+            scalar.extend(indices)
+    return kept, sorted(scalar)
+
+
+def run_batch_parts(missions, workers=None, progress=None):
+    """The Results of the missions that run in lanes, by index, and the indices of the others
+    (for ``batch.run_batch`` to run on the scalar path); missions are grouped once."""
+    groups, scalar = _split(missions)
+    results, _ = _run_groups(missions, groups, workers, progress)
+    return {i: results[i] for g in groups for i in g}, scalar
 
 
 def run_lanes(missions, workers=None, progress=None):
@@ -187,10 +203,14 @@ def run_lanes_with_states(missions, workers=None, progress=None):
         ``progress(done, total)``, called as blocks finish (done counts missions).
     """
     missions = list(missions)
-    workers = workers or os.cpu_count() or 1
     groups, scalar = lane_groups(missions)
     if scalar:
         raise ValueError(f"missions {scalar} have no lane kernels (batch_lanes.lane_plant)")
+    return _run_groups(missions, groups, workers, progress)
+
+
+def _run_groups(missions, groups, workers, progress):
+    workers = workers or os.cpu_count() or 1
     results = [None] * len(missions)
     final = np.empty((len(missions), 12))
     jobs = []

@@ -18,20 +18,21 @@ import math
 import os
 import socket
 import time
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from ..batch import run_batch, run_one, variant
+from ..batch_lanes import WIDTH as LANE_WIDTH
 from ..errors import InputError
 from ..signals import interrupts
 from .sampling import draw
 from .spec import campaign_from_payload
 from .store import FIXED, Store, check_target, count_below, db_path
 
-MAX_CHUNK = 50
+MAX_CHUNK = 64  # eight blocks of lanes (batch_lanes.py)
 
 
 # ------------------------------------------------------------------------------ worker side
@@ -377,20 +378,31 @@ def _worker_count(client, wait_s=60.0):
         time.sleep(0.5)
 
 
+def kernel_digest():
+    """The kernel cache's digest of this installation (the tail of ``core.jit.CACHE_DIR``: core's
+    sources, numba's and Python's versions)."""
+    from ..core.jit import CACHE_DIR
+
+    return Path(CACHE_DIR).name
+
+
 def _check_workers(client):
-    """Every worker must have auvguide of this version (else results could differ)."""
+    """Every worker must have auvguide of this version and the same kernels (the kernel cache's
+    digest), else results could differ: one InputError line when they do not."""
     from .._version import __version__
 
     def info():  # runs on each worker
         from auvguide._version import __version__ as worker_version
+        from auvguide.campaign.runner import kernel_digest as worker_digest
 
-        return worker_version
+        return worker_version, worker_digest()
 
     try:
-        versions = client.run(info)
+        found = client.run(info)
     except Exception as err:
         raise InputError("--scheduler", "", f"the Dask workers cannot import auvguide ({err})") from None
-    other = {v for v in versions.values() if v != __version__}
+    versions = {value[0] if isinstance(value, (tuple, list)) else value for value in found.values()}
+    other = {v for v in versions if v != __version__}
     if other:
         raise InputError(
             "--scheduler",
@@ -398,12 +410,23 @@ def _check_workers(client):
             f"the Dask workers run auvguide {', '.join(sorted(other))}, "
             f"this process {__version__}: install the same version everywhere",
         )
+    digests = {value[1] for value in found.values() if isinstance(value, (tuple, list))}
+    mine = kernel_digest()
+    if digests - {mine}:
+        raise InputError(
+            "--scheduler",
+            "",
+            f"the Dask workers' kernels ({', '.join(sorted(digests - {mine}))}) differ from this "
+            f"process's ({mine}): the same auvguide {__version__} but other sources, numba or Python; "
+            "install the same everywhere",
+        )
 
 
 def chunk_size_for(campaign, missing, workers, chunk_size=None):
     if chunk_size or campaign.spec.chunk_size:
         return chunk_size or campaign.spec.chunk_size
-    return max(1, min(MAX_CHUNK, math.ceil(missing / (max(workers, 1) * 8))))
+    size = max(1, min(MAX_CHUNK, math.ceil(missing / (max(workers, 1) * 8))))
+    return size if size < LANE_WIDTH else LANE_WIDTH * math.ceil(size / LANE_WIDTH)  # whole blocks of lanes
 
 
 def scratch_folder(folder):
@@ -412,9 +435,20 @@ def scratch_folder(folder):
 
 
 def run_campaign(
-    campaign, folder, resume=False, scheduler=None, workers=None, chunk_size=None, progress=None, on_start=None
+    campaign,
+    folder,
+    resume=False,
+    scheduler=None,
+    workers=None,
+    chunk_size=None,
+    progress=None,
+    on_start=None,
+    client=None,
 ):
     """Run (or continue, with resume) campaign into folder/campaign.sqlite.
+
+    client: a connected ``distributed.Client`` to run on (a comparison passes one to all its
+    cells); by default one is made for the call (``dask_client(scheduler, workers)``).
 
     progress(stored, total) is called after each committed chunk (and once at the start);
     on_start(description, n_workers) once the cluster is up. Ctrl-C (KeyboardInterrupt)
@@ -431,7 +465,13 @@ def run_campaign(
         if progress is not None:
             progress(total, total)
         return outcome
-    with dask_client(scheduler, workers, scratch=scratch_folder(folder)) as (client, description):
+    given = nullcontext((client, "the cluster already in use"))
+    with (
+        given if client is not None else dask_client(scheduler, workers, scratch=scratch_folder(folder)) as (
+            client,
+            description,
+        )
+    ):
         n_workers = _worker_count(client)
         if scheduler:
             _check_workers(client)

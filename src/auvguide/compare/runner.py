@@ -49,7 +49,9 @@ def run_comparison(comparison, folder, resume=False, scheduler=None, workers=Non
             on_start(description, len(client.scheduler_info().get("workers", {})))
         stored = 0
         for cell in comparison.cells:
-            done = run_campaign(cell.campaign, cell_folder(folder, cell), resume=resume, scheduler=address)
+            done = run_campaign(
+                cell.campaign, cell_folder(folder, cell), resume=resume, scheduler=address, client=client
+            )
             outcome.computed += done.computed
             outcome.failures.extend((cell.key, text) for _, _, text in done.failures)
             stored += done.stored
