@@ -4,7 +4,10 @@ A variant is a mission with some of its file's fields overridden, named by
 dotted paths into the mission file (:mod:`auvguide.missions.paths`): ``{"current.seed": 7,
 "controller.mass_scale": 1.2, "initial_state.position_m": [1, 0, 0]}``. Each variant is
 validated like a mission file. The kernel releases the GIL, so a thread pool runs one
-variant per core with no copies and no pickling; results equal single runs exactly.
+variant per core with no copies and no pickling; results equal single runs exactly. Missions
+whose stages have lane kernels run eight to a block in SIMD lanes (``batch_lanes``,
+docs/scale.md), equal to single runs to round-off; a batch that keeps time series runs every
+mission on its own.
 
 ``run_batch(..., record=True)`` keeps each run's time series as its mission records it
 (``simulation.record_every``), ``record="every N"`` every N-th plant step instead; the
@@ -18,6 +21,7 @@ from concurrent.futures import ThreadPoolExecutor, as_completed
 
 import numpy as np
 
+from .batch_lanes import run_batch_parts
 from .errors import InputError
 from .missions import build_mission, load_mission, paths
 from .sim import allocate, make_result, run_kernel
@@ -210,9 +214,14 @@ def run_batch(missions, workers=None, progress=None, record=False, max_memory_mb
             )
     workers = workers or os.cpu_count() or 1
     results = Runs([None] * len(missions))
+    report = None if progress is None else (lambda done, total: progress(done, len(missions)))
+    # in SIMD lanes where they can (batch_lanes.py); the lanes keep no time series
+    lanes, scalar = run_batch_parts(missions, workers, report) if every == 0 else ({}, range(len(missions)))
+    for i, result in lanes.items():
+        results[i] = result
     with ThreadPoolExecutor(max_workers=workers) as pool:
-        futures = {pool.submit(run_one, m, every != 0): i for i, m in enumerate(missions)}
-        for done, future in enumerate(as_completed(futures), start=1):
+        futures = {pool.submit(run_one, missions[i], every != 0): i for i in scalar}
+        for done, future in enumerate(as_completed(futures), start=len(lanes) + 1):
             results[futures[future]] = future.result()
             if progress is not None:
                 progress(done, len(missions))

@@ -53,6 +53,7 @@ ENTRY = CURRENTS.register(
         uses=("current.*", "current_profile.*", "current_field.*", "waves.*"),
         sections={"current": Current, "current_profile": CurrentProfile, "current_field": CurrentField, "waves": Waves},
         make_state=_make_state,
+        traits={"sampled": True},  # seen at each RK4 stage, not held over the step (current_seen.py)
     ),
     builtin=True,
 )
