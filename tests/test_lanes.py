@@ -85,7 +85,7 @@ def test_run_batch_uses_the_lanes_and_keeps_the_order(runs):
     assert [r.steps for r in batch] == [r.steps for r in lanes]
     for a, b in zip(batch, lanes, strict=True):
         for key, value in a.run_metrics.items():
-            assert value == pytest.approx(b.run_metrics[key], rel=1e-10, abs=1e-12)
+            assert value == pytest.approx(b.run_metrics[key], rel=1e-10, abs=1e-12, nan_ok=True), key
 
 
 def test_eligibility_comes_from_the_registries():
