@@ -177,6 +177,20 @@ SCHEDULER_SCHEMES = ("tcp", "tls")
 CONNECT_TIMEOUT_S = 5.0  # to open a TCP connection to a scheduler; a Dask handshake then gets 10 s
 
 
+def check_cluster(scheduler, workers):
+    """The command line's cluster options, checked in a few seconds before anything is loaded:
+    --workers sizes the embedded local cluster only, and a --scheduler must answer
+    (:func:`check_scheduler`). InputError in one line otherwise."""
+    if scheduler and workers:
+        raise InputError(
+            "--workers",
+            "",
+            "sets the size of the embedded local cluster; with --scheduler the cluster's own workers are used",
+        )
+    if scheduler:
+        check_scheduler(scheduler)
+
+
 def check_scheduler(address):
     """address, if it is ``tcp://HOST:PORT`` (or ``tls://``) and something listens there; else
     InputError in one line, within CONNECT_TIMEOUT_S (no Dask client is made for that)."""

@@ -7,8 +7,7 @@ from rich.markup import escape
 
 from ..bench.run import check, comparisons, run_suite, write_report, write_tables
 from ..bench.suite import load_suite
-from ..campaign.runner import check_scheduler
-from ..errors import InputError
+from ..campaign.runner import check_cluster
 from ..io import check_folder
 from ..signals import interrupts
 from .compare import write_outputs
@@ -19,12 +18,7 @@ INTERRUPTED = 130
 def bench_main(name, out_dir=None, scheduler=None, workers=None, resume=False, figures=True, out=None, err=None):
     """Run a suite from the command line; the exit code (InputError is the caller's)."""
     with interrupts():
-        if scheduler and workers:
-            raise InputError(
-                "--workers", "", "sets the local cluster's size; with --scheduler its own workers are used"
-            )
-        if scheduler:
-            check_scheduler(scheduler)
+        check_cluster(scheduler, workers)
         suite = load_suite(name)
         folder = check_folder(out_dir if out_dir is not None else Path("results") / suite.name)
         check(suite, folder, resume)

@@ -15,7 +15,7 @@ from rich.text import Text
 
 from .._version import __version__
 from ..campaign.reruns import stored_mission
-from ..campaign.runner import check_scheduler
+from ..campaign.runner import check_cluster
 from ..campaign.spec import load_campaign
 from ..campaign.store import check_target, count_below, db_path, read_meta
 from ..core import metrics
@@ -38,14 +38,7 @@ def campaign_main(
     In every case the database holds exactly the chunks committed before."""
     with interrupts():
         try:
-            if scheduler and workers:
-                raise InputError(
-                    "--workers",
-                    "",
-                    "sets the size of the embedded local cluster; with --scheduler the cluster's own workers are used",
-                )
-            if scheduler:
-                check_scheduler(scheduler)  # in a few seconds, before anything is loaded
+            check_cluster(scheduler, workers)
             campaign = load_campaign(spec, runs=runs)
             folder = check_folder(out_dir if out_dir is not None else Path("results") / campaign.name)
             meta = check_target(campaign, folder, resume)  # before anything is created or started

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from rich.markup import escape
 
-from ..campaign.runner import check_scheduler
+from ..campaign.runner import check_cluster
 from ..campaign.store import count_below, db_path
 from ..compare.runner import cell_folder, cell_rows, check_targets, run_comparison
 from ..compare.spec import load_comparison
@@ -58,14 +58,7 @@ def compare_main(
     written stops that too (130; the files already written are whole, atomic_file)."""
     with interrupts():
         try:
-            if scheduler and workers:
-                raise InputError(
-                    "--workers",
-                    "",
-                    "sets the size of the embedded local cluster; with --scheduler the cluster's own workers are used",
-                )
-            if scheduler:
-                check_scheduler(scheduler)  # in a few seconds, before anything is loaded
+            check_cluster(scheduler, workers)
             comparison = load_comparison(spec, seeds=seeds)
             folder = check_folder(out_dir if out_dir is not None else Path("results") / comparison.name)
             check_targets(comparison, folder, resume)  # before anything is created or started

@@ -8,8 +8,7 @@ import yaml
 from rich.markup import escape
 from rich.table import Table
 
-from ..campaign.runner import check_scheduler
-from ..errors import InputError
+from ..campaign.runner import check_cluster
 from ..io import atomic_file, check_folder
 from ..signals import interrupts
 from ..tune.spec import load_tuning
@@ -90,12 +89,7 @@ def trials_table(tuning, study, top=10):
 def tune_main(path, out_dir=None, scheduler=None, workers=None, resume=False, out=None, err=None):
     """Run a tuning from the command line; the exit code (InputError is the caller's)."""
     with interrupts():
-        if scheduler and workers:
-            raise InputError(
-                "--workers", "", "sets the local cluster's size; with --scheduler its own workers are used"
-            )
-        if scheduler:
-            check_scheduler(scheduler)
+        check_cluster(scheduler, workers)
         tuning = load_tuning(path)
         folder = check_folder(out_dir if out_dir is not None else Path("results") / tuning.name)
         check_study(tuning, folder, resume)

@@ -102,7 +102,7 @@ def make_loop_state():
 
 
 @kernel(inline="always")
-def _stop(loop, k, done):
+def stop_status(loop, k, done):
     """Why the run stops at step k, or -1 to go on (the attitude's own stop: in the loop)."""
     if done and loop.stop_when_done:
         return FINISHED
@@ -182,7 +182,7 @@ def _closed_loop(s, states, rng, x0, rec, out, ws, wsc, ls, continuous, quaterni
             if navigation is not None:
                 navigation_record(navigation, rec.navigation[n_rec])
             n_rec += 1
-        status = _stop(loop, k, active[0] >= n_wp)
+        status = stop_status(loop, k, active[0] >= n_wp)
         if quaternion is None:  # the Euler form's singularity (a None argument: pruned when compiled)
             if status < 0 and pitch_is_singular(x[4]):
                 status = PITCH_SINGULAR

@@ -21,8 +21,9 @@ from ..dynamics.rates import plant_input_force
 from ..environment.stage import environment_init, environment_step
 from ..guidance.stage import guidance_init, guidance_reference, guidance_waypoints
 from ..jit import kernel
+from ..loop import stop_status
 from ..metrics import HISTOGRAM_BINS, clear_outcome, metrics_control_sample, metrics_release, metrics_step
-from ..status import FINISHED, NON_FINITE, PITCH_SINGULAR, TIME_LIMIT
+from ..status import NON_FINITE, PITCH_SINGULAR
 from .block import WIDTH
 from .registry import lanes_law_reset, lanes_law_step, lanes_plant_step
 
@@ -48,15 +49,6 @@ def lane_dtype(n_waypoints, n_run, n_leg, n_channels):
             ("steps", "i8"),
         ]
     )
-
-
-@kernel(inline="always")
-def _stop(loop, k, done):
-    if done and loop.stop_when_done:
-        return FINISHED
-    if k >= loop.n_steps_max:
-        return FINISHED if done else TIME_LIMIT
-    return -1
 
 
 @kernel()
@@ -139,7 +131,7 @@ def run_block(
             b.allocation_error[0, lane] = actuator_step(
                 A[i], AS[i], ls.tau_cmd, dt, ls.actuator_out, ls.actuator_sat, ls.sat, ls.tau
             )
-            status = _stop(loop, k, ls.active[0] >= r.waypoints.shape[0])
+            status = stop_status(loop, k, ls.active[0] >= r.waypoints.shape[0])
             if status < 0 and pitch_is_singular(ls.x[4]):
                 status = PITCH_SINGULAR
             if status >= 0:
