@@ -1,6 +1,7 @@
 """The HPC recipe (campaign/clusters.py): the job scripts dask-jobqueue generates for SLURM and
 PBS, with one single-threaded worker per core."""
 
+import importlib.util
 import re
 
 import pytest
@@ -8,7 +9,10 @@ import pytest
 from auvguide.campaign.clusters import hpc_cluster
 from auvguide.errors import InputError
 
-pytest.importorskip("dask_jobqueue")
+# not pytest.importorskip: importing dask_jobqueue outside hpc_cluster would set its SIGINT
+# handler in this session (see the last test)
+if importlib.util.find_spec("dask_jobqueue") is None:
+    pytest.skip("no dask-jobqueue", allow_module_level=True)
 
 
 @pytest.mark.parametrize("kind", ["slurm", "pbs"])
@@ -48,3 +52,21 @@ def test_the_job_script(kind):
 def test_an_unknown_scheduler_is_one_line():
     with pytest.raises(InputError, match="expected one of slurm, pbs"):
         hpc_cluster("lsf", cores=1, memory="1GB", walltime="00:10:00")
+
+
+def test_making_a_cluster_leaves_ctrl_c_to_auvguide():
+    """dask-jobqueue's slurm module sets a SIGINT handler (sys.exit) when it is imported; making a
+    cluster keeps this process's handler, so Ctrl-C still stops a campaign in order."""
+    import signal
+    import subprocess
+    import sys
+
+    script = (
+        "import signal; from auvguide.campaign.clusters import hpc_cluster; "
+        "before = signal.getsignal(signal.SIGINT); "
+        "c = hpc_cluster('slurm', cores=1, memory='1GB', walltime='00:10:00'); c.close(); "
+        "assert signal.getsignal(signal.SIGINT) is before, signal.getsignal(signal.SIGINT)"
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # this session's, untouched

@@ -49,10 +49,16 @@ def hpc_cluster(
     """
     if kind not in KINDS:
         raise InputError("cluster", kind, f"expected one of {', '.join(KINDS)}")
+    import signal
+
+    handler = signal.getsignal(signal.SIGINT)
     try:
-        import dask_jobqueue
+        import dask_jobqueue  # its slurm module sets a SIGINT handler (sys.exit) as it is imported
     except ImportError:
         raise InputError("cluster", kind, "needs dask-jobqueue: pip install 'auvguide[cluster]'") from None
+    finally:  # Ctrl-C stays this process's to handle (auvguide.signals)
+        if handler is not None and signal.getsignal(signal.SIGINT) is not handler:
+            signal.signal(signal.SIGINT, handler)
     cls = dask_jobqueue.SLURMCluster if kind == "slurm" else dask_jobqueue.PBSCluster
     options = dict(
         cores=cores,

@@ -207,7 +207,7 @@ def load_campaign(name_or_path, runs=None):
             "parameters (uniform, choice) instead",
         )
     base = _base_mission(spec, path)
-    campaign = Campaign(spec, str(path), base, base.spec.model_dump(mode="json"))
+    campaign = Campaign(spec, str(path), base, base.to_dict())
     _check_parameters(campaign)
     return campaign
 
@@ -231,7 +231,7 @@ def _base_mission(spec, path):
             raise InputError(path, f"overrides.{key}", problem)
     if spec.overrides:
         try:
-            base = variant(base, paths.fold(spec.overrides, base.spec.model_dump(mode="json"), path))
+            base = variant(base, paths.fold(spec.overrides, base.to_dict(), path))
         except InputError as err:
             key = _culprit(err, spec.overrides)
             raise InputError(path, f"overrides.{key}", _problem(err, key)) from None

@@ -245,7 +245,7 @@ def _with(mission, overrides, path, where):
             raise InputError(path, f"{where}.{key}", problem)
     if not overrides:
         return mission
-    data = mission.spec.model_dump(mode="json")
+    data = mission.to_dict()
     try:
         return variant(mission, paths.fold(overrides, data, path))
     except InputError as err:
@@ -277,4 +277,4 @@ def _campaign(spec, path, entry, mission_name, setting, mission):
         seed=spec.seed,
         current_seed="per_run" if current else "mission",
     )
-    return Campaign(cspec, str(path), mission, mission.spec.model_dump(mode="json"))
+    return Campaign(cspec, str(path), mission, mission.to_dict())
