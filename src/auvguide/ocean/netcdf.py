@@ -132,8 +132,10 @@ def read_field(path: str | Path, origin: tuple[float, float] | None = None) -> G
     FieldError
         The file cannot be read, lacks a velocity or an axis, or has an unsorted axis.
     """
-    import xarray as xr
-
+    try:
+        import xarray as xr
+    except ImportError:
+        raise FieldError("needs xarray and h5netcdf to be read: pip install 'auvguide[ocean]'") from None
     try:
         ds = xr.open_dataset(path)
     except Exception as err:  # any reader failure is the file's
