@@ -572,20 +572,23 @@ def animate(
     )
 
 
+SCHEDULER = typer.Option(
+    None,
+    "--scheduler",
+    metavar="ADDRESS",
+    help="An existing Dask scheduler, tcp://HOST:PORT (default: a local cluster).",
+)
+WORKERS = typer.Option(None, "--workers", min=1, help="Local cluster worker processes (default: all cores).")
+"""The cluster options of campaign, compare, tune and bench (checked by campaign.runner.check_cluster)."""
+
+
 @app.command()
 def campaign(
     spec: str = typer.Argument(..., help="A built-in campaign (case1-robustness) or a campaign file."),
     out_dir: Optional[str] = typer.Option(None, "--out", help="Output folder (default: results/<campaign>)."),
     runs: Optional[int] = typer.Option(None, "--runs", min=1, help="Number of runs (default: the file's)."),
-    scheduler: Optional[str] = typer.Option(
-        None,
-        "--scheduler",
-        metavar="ADDRESS",
-        help="An existing Dask scheduler, tcp://HOST:PORT (default: a local cluster).",
-    ),
-    workers: Optional[int] = typer.Option(
-        None, "--workers", min=1, help="Local cluster worker processes (default: all cores)."
-    ),
+    scheduler: Optional[str] = SCHEDULER,
+    workers: Optional[int] = WORKERS,
     resume: bool = typer.Option(
         False, "--resume", help="Continue the campaign in --out: compute only the missing runs."
     ),
@@ -606,15 +609,8 @@ def campaign(
 def compare(
     spec: str = typer.Argument(..., help="A built-in comparison (baselines) or a comparison file."),
     out_dir: Optional[str] = typer.Option(None, "--out", help="Output folder (default: results/<comparison>)."),
-    scheduler: Optional[str] = typer.Option(
-        None,
-        "--scheduler",
-        metavar="ADDRESS",
-        help="An existing Dask scheduler, tcp://HOST:PORT (default: a local cluster).",
-    ),
-    workers: Optional[int] = typer.Option(
-        None, "--workers", min=1, help="Local cluster worker processes (default: all cores)."
-    ),
+    scheduler: Optional[str] = SCHEDULER,
+    workers: Optional[int] = WORKERS,
     resume: bool = typer.Option(
         False, "--resume", help="Continue the comparison in --out: compute only the missing runs."
     ),
@@ -636,8 +632,8 @@ def compare(
 def tune(
     path: str = typer.Argument(..., help="A tuning file (docs/benchmark.md)."),
     out_dir: Optional[str] = typer.Option(None, "--out", help="Output folder (default: results/<tuning>)."),
-    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="ADDRESS", help="An existing Dask scheduler."),
-    workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Local cluster worker processes."),
+    scheduler: Optional[str] = SCHEDULER,
+    workers: Optional[int] = WORKERS,
     resume: bool = typer.Option(False, "--resume", help="Continue the tuning in --out (the trial in flight first)."),
 ):
     """Choose an entry's gains with Optuna: each trial a comparison on Dask, the study in SQLite."""
@@ -655,8 +651,8 @@ def tune(
 def bench(
     suite: str = typer.Argument(..., help="A built-in suite or a suite file (docs/benchmark.md)."),
     out_dir: Optional[str] = typer.Option(None, "--out", help="Output folder (default: results/<suite>)."),
-    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="ADDRESS", help="An existing Dask scheduler."),
-    workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Local cluster worker processes."),
+    scheduler: Optional[str] = SCHEDULER,
+    workers: Optional[int] = WORKERS,
     resume: bool = typer.Option(False, "--resume", help="Continue the suite in --out: compute only the missing runs."),
     figures: bool = typer.Option(True, help="Write the figures (the seed-0 runs re-run with their time series)."),
 ):
