@@ -32,7 +32,7 @@ from ..records import make_record
 from ..registry import Entry
 from . import alos
 from .stage import MODES
-from .waypoints import distance3
+from .waypoints import switch_to_leg
 
 FIELDS = [
     ("alos_delta_h", "f8"),
@@ -138,23 +138,9 @@ def _init(g, gstate, x0, waypoints):
 def _waypoints(g, gstate, waypoints, x, t, dt, ws, active, hit_time, closest):
     """ILOS over one step; waypoints it switches past are released now (hit if the vehicle came
     within the circle of acceptance, as in ``path_following``)."""
-    n_wp = waypoints.shape[0]
-    i = active[0]
-    if i < n_wp:
-        d = distance3(x, waypoints[i])
-        if d < closest[i]:
-            closest[i] = d
     out = gstate.out
     ilos_step(g, gstate.filter, waypoints, x, dt, ws, out)
-    released = -1.0
-    leg = int(out[LEG])
-    while active[0] < min(leg, n_wp):
-        k = active[0]
-        if closest[k] <= g.alos_switch_radius:
-            hit_time[k] = t
-        released = max(released, distance3(x, waypoints[k]))
-        active[0] = k + 1
-    return released
+    return switch_to_leg(int(out[LEG]), g.alos_switch_radius, x, waypoints, t, active, hit_time, closest)
 
 
 @kernel(inline="always")

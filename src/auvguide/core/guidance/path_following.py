@@ -15,7 +15,7 @@ from ..records import make_record
 from ..registry import Entry
 from . import alos
 from .stage import MODES
-from .waypoints import distance3
+from .waypoints import switch_to_leg
 
 PathFollowingSettings = np.dtype(alos.FIELDS + [("surge_speed", "f8")])
 """ALOS's fields (``alos.FIELDS``) and the desired surge speed of path following (m/s)."""
@@ -40,23 +40,9 @@ def _waypoints(g, gstate, waypoints, x, t, dt, ws, active, hit_time, closest):
     """ALOS over one step; waypoints it switches past are released now (and hit if the vehicle
     came within the circle of acceptance). Returns the largest distance to a waypoint released
     at this step (-1.0: none)."""
-    n_wp = waypoints.shape[0]
-    i = active[0]
-    if i < n_wp:
-        d = distance3(x, waypoints[i])
-        if d < closest[i]:
-            closest[i] = d
     out = gstate.out
     alos.alos_step(g, gstate.filter, waypoints, x, dt, ws, out)
-    released = -1.0
-    leg = int(out[alos.LEG])
-    while active[0] < min(leg, n_wp):
-        k = active[0]
-        if closest[k] <= g.alos_switch_radius:
-            hit_time[k] = t
-        released = max(released, distance3(x, waypoints[k]))
-        active[0] = k + 1
-    return released
+    return switch_to_leg(int(out[alos.LEG]), g.alos_switch_radius, x, waypoints, t, active, hit_time, closest)
 
 
 @kernel(inline="always")

@@ -44,6 +44,29 @@ def update_waypoints(g, gstate, waypoints, p, t, active, hit_time, closest):
 
 
 @kernel(inline="always")
+def switch_to_leg(leg, switch_radius, x, waypoints, t, active, hit_time, closest):
+    """The waypoint manager of a path-following mode, whose guidance has switched to leg leg
+    (its active waypoint's index): the closest approach to the active waypoint is tracked, and
+    every waypoint it switched past is released now, and hit only if the vehicle came within
+    switch_radius of it. Returns the largest distance to a waypoint released at this step
+    (-1.0: none)."""
+    n_wp = waypoints.shape[0]
+    i = active[0]
+    if i < n_wp:
+        d = distance3(x, waypoints[i])
+        if d < closest[i]:
+            closest[i] = d
+    released = -1.0
+    while active[0] < min(leg, n_wp):
+        k = active[0]
+        if closest[k] <= switch_radius:
+            hit_time[k] = t
+        released = max(released, distance3(x, waypoints[k]))
+        active[0] = k + 1
+    return released
+
+
+@kernel(inline="always")
 def leg_ends(waypoints, x0, active, start, end):
     """The straight leg of the active waypoint: from the previous waypoint (the start point
     for the first) to the active one. False when every waypoint has been hit."""
